@@ -59,7 +59,8 @@ class ModesResult(NamedTuple):
 
 def dimensional_derivatives(ac: Aircraft) -> tuple[dict, tuple[float, float, float, float, float]]:
     """The file's derivatives as dimensional ones in the file's derivative axes, and the inertias
-    (Ixx, Iyy, Izz, Ixz) [kg m^2] with the mass [kg] in those axes."""
+    (Ixx, Iyy, Izz, Ixz) [kg m^2] with the mass [kg] in those axes. In body axes the w-dot derivatives come
+    with the u-dot ones their alpha-dot meaning implies (``derivatives.with_alphadot_udot``)."""
     aero, f = ac.aero, ac.flight
     inertia = ac.inertia
     if inertia is None:  # only allowed for concise derivatives, where inertia cancels out exactly
@@ -90,7 +91,7 @@ def dimensional_derivatives(ac: Aircraft) -> tuple[dict, tuple[float, float, flo
         d = derivatives.from_concise(
             aero.values, m=m, Iyy=Iyy, Ixx=Ixx, Izz=Izz, Ixz=Ixz, V=f.speed, primed=aero.primed
         )
-    return d, (Ixx, Iyy, Izz, Ixz, m)
+    return derivatives.with_alphadot_udot(d, _alpha_x(ac)), (Ixx, Iyy, Izz, Ixz, m)
 
 
 def _alpha_x(ac: Aircraft) -> float:
@@ -537,7 +538,7 @@ def _swept_systems(ac: Aircraft, dx) -> tuple[System, ...]:
     if dx is None:
         return linear_systems(ac)
     d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
-    for k in ("u", "w", "q", "wdot"):
+    for k in ("u", "w", "q", "udot", "wdot"):
         d[f"M_{k}"] = d.get(f"M_{k}", 0.0) - dx * d.get(f"Z_{k}", 0.0)
     return linear_systems(ac, derivatives=(d, (Ixx, Iyy, Izz, Ixz, m)))
 
@@ -625,17 +626,36 @@ def approximations(ac: Aircraft, result: ModesResult) -> list[Approximation]:
 
 # --- nonlinear model and numerical linearization --------------------------------------------------------------
 def nonlinear_params(ac: Aircraft, attitude: str = "euler"):
-    """core.dynamics parameters of the file's airplane: the full rigid-body equations with the file's
-    derivatives as a linear aerodynamic model about the reference condition (SI)."""
+    """core.dynamics parameters of the file's airplane: the full rigid-body equations with the coefficient
+    aerodynamic model whose linearisation is the file's derivatives (``derivatives.to_coefficients``), SI.
+
+    Reference lift: the weight's share normal to the path. Reference drag: the file's CD (coefficient form);
+    otherwise D = -X_u V / 2, Etkin & Reid's constant-thrust, Mach-free X_u = -2 D / V (Table 4.4 with
+    CD_u = 0), or none where X_u is not negative. Without `reference:` S = b = c = 1 m (the model's forces do
+    not depend on that choice: the coefficients scale with it). The controls' derivatives come from
+    `controls:`."""
     from .core import dynamics
 
     if ac.aero is None:
         raise AnalysisError(f"{ac.file}: the nonlinear model needs stability derivatives (`aero:`)")
     d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
-    f = ac.flight
+    f, r = ac.flight, ac.reference
+    alpha_x = _alpha_x(ac)
+    S, b, c = (r.area, r.span, r.chord) if r else (1.0, 1.0, 1.0)
+    q_bar_S = f.dynamic_pressure * S
+    ds = linear.rotate_derivatives(d, alpha_x) if alpha_x else d  # stability axes
+    if ac.aero.form == "coefficients":
+        CD = ac.aero.values.get("CD", 0.0)
+    else:
+        CD = max(-ds.get("X_u", 0.0) * f.speed / 2, 0.0) / q_bar_S
+    CL = m * ac.gravity * math.cos(f.gamma0) / q_bar_S
+    coefficients = derivatives.to_coefficients(ds, rho=f.density, V=f.speed, S=S, b=b, cbar=c, CL=CL, CD=CD)
+    controls = ac.controls.derivatives if ac.controls and r else {}  # per q S (b, c): they need `reference:`
+    coefficients.update({k: v for k, v in controls.items() if k in dynamics.COEFFICIENTS})
     return dynamics.make_params(
-        d, m, Ixx, Iyy, Izz, Ixz, f.speed, _alpha_x(ac), f.gamma0, ac.gravity, attitude=attitude
-    )
+        coefficients, m, Ixx, Iyy, Izz, Ixz, f.speed, rho=f.density, S=S, b=b, c=c, alpha_x=alpha_x,
+        gamma0=f.gamma0, g=ac.gravity, attitude=attitude,
+    )  # fmt: skip
 
 
 class LinearizeResult(NamedTuple):
@@ -694,7 +714,7 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
     from .core import simulate as sim
 
     params = nonlinear_params(ac, attitude)
-    f, r = ac.flight, ac.reference
+    f = ac.flight
     controls = ac.controls.derivatives if ac.controls else {}
     need = {"elevator": ("CL_de", "Cm_de"), "aileron": ("Cl_da",), "rudder": ("CY_dr", "Cn_dr")}
     for i in inputs:
@@ -702,32 +722,28 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
             raise AnalysisError(
                 f"{ac.file}: a {i.control} input needs `controls:` with {' or '.join(need[i.control])}"
             )
-    if inputs and r is None:
+    if inputs and ac.reference is None:
         raise AnalysisError(f"{ac.file}: control inputs need `reference:` (S, b, c) for their forces")
+    if ac.inertia is None:
+        raise AnalysisError(f"{ac.file}: the nonlinear model needs `mass: inertia:` (the rotational dynamics)")
     alpha_x = _alpha_x(ac)
-    eps = -alpha_x
-
-    def forces(deflections):  # (6, 1) for scalar deflections
-        out = sim.control_forces(deflections, controls, f.dynamic_pressure, r.area, r.span, r.chord, eps)
-        return out.reshape(6, -1)
-
-    pitch = (lambda d: forces({"elevator": d})[:, 0]) if "Cm_de" in controls else None
     try:
-        x0, de0, thrust, residual = sim.trim_level(params, pitch_control=pitch)
+        x0, de0, thrust, residual = sim.trim_level(params, pitch_control="Cm_de" in controls)
     except sim.NoConvergence as exc:
         raise AnalysisError(f"{ac.file}: no trim of the nonlinear model: {exc}; residual {exc.residual}") from None
     x0 = _perturbed(x0, perturb or {}, params)
-    base = forces({"elevator": de0}) if pitch else np.zeros((6, 1))
-    base[0] += thrust
+    column = {c: k for k, c in enumerate(sim.CONTROLS)}
 
-    def forces_at(t):
-        if not inputs:
-            return base
-        return base + forces({i.control: i.at(t) for i in inputs})
+    def controls_at(t):
+        u = np.zeros((t.size, 4))
+        u[:, 0], u[:, 3] = de0, thrust
+        for i in inputs:
+            u[:, column[i.control]] += i.at(t)
+        return u
 
     every = max(1, round(1.0 / (rate * dt)))
     try:
-        times, X = sim.run(params, x0, dt, duration, forces_at, every, progress)
+        times, X = sim.run(params, x0, dt, duration, controls_at, every, progress)
     except ValueError as exc:  # the Euler-angle singularity
         raise AnalysisError(f"{ac.file}: {exc}") from None
     if attitude == "quaternion":
@@ -739,7 +755,7 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
     cols.update(t=times, x=X[:, 9], y=X[:, 10], h=(f.altitude or 0.0) - X[:, 11], V=V,
                 alpha=np.arctan2(w, u) + (f.alpha0 - alpha_x), beta=np.arcsin(np.clip(v / V, -1, 1)))  # fmt: skip
     trim = {"alpha": float(np.arctan2(x0[2], x0[0]) + f.alpha0 - alpha_x) if not perturb else None,
-            "elevator": float(de0) if pitch else None, "thrust": float(thrust),
+            "elevator": float(de0) if "Cm_de" in controls else None, "thrust": float(thrust),
             "residual": [float(x) for x in residual]}  # fmt: skip
     return SimResult(ac.file, ac.name, {k: cols[k] for k in SIM_COLUMNS}, trim, attitude, dt)
 

@@ -80,3 +80,76 @@ def from_concise(c: dict, *, m, Iyy, Ixx, Izz, Ixz, V, primed: bool) -> dict:
         else:
             out[f"L_{s}"], out[f"N_{s}"] = Ixx * L, Izz * N
     return out
+
+
+def with_alphadot_udot(d: dict, alpha_x: float) -> dict:
+    """The dimensional derivatives ``d`` with the u-dot derivatives that their w-dot ones imply in axes whose
+    x-axis is at alpha_x [rad] to the velocity (0 in stability axes: nothing is added).
+
+    A w-dot derivative stands for an alpha-dot one (the lag of the downwash at the tail, Etkin & Reid Sec. 5.4):
+    Z_alphadot alphadot with alpha = atan(w/u), so alphadot = (U0 w' - W0 u') / V^2 to first order, and in
+    body axes (U0, W0) = V (cos alpha_x, sin alpha_x) the given Z_wdot = Z_alphadot U0 / V^2 comes with
+    Z_udot = -Z_alphadot W0 / V^2 = -tan(alpha_x) Z_wdot (the same for X and M). Rotated into stability axes
+    these u-dot terms cancel exactly (``linear.rotate_derivatives``), so body- and stability-axis forms of one
+    airplane agree, and the nonlinear model (alpha-dot coefficients, core.dynamics) linearises to them. Sources
+    that drop the u-dot terms when transforming to body axes (NASA CR-2144) move their roots by up to 0.2 %.
+    """
+    out = dict(d)
+    t = math.tan(alpha_x)
+    if t:
+        for F in "XZM":
+            if f"{F}_wdot" in d and f"{F}_udot" not in d:
+                out[f"{F}_udot"] = -t * d[f"{F}_wdot"]
+    return out
+
+
+# (coefficient, the dimensional derivative it becomes) in stability axes, see ``to_coefficients``
+_BACK = (
+    ("CL_alpha", "Z_w"), ("CD_alpha", "X_w"), ("Cm_alpha", "M_w"),
+    ("CL_u", "Z_u"), ("CD_u", "X_u"), ("Cm_u", "M_u"),
+    ("CL_q", "Z_q"), ("CD_q", "X_q"), ("Cm_q", "M_q"),
+    ("CL_alphadot", "Z_wdot"), ("CD_alphadot", "X_wdot"), ("Cm_alphadot", "M_wdot"),
+    ("CY_beta", "Y_v"), ("Cl_beta", "L_v"), ("Cn_beta", "N_v"),
+    ("CY_p", "Y_p"), ("Cl_p", "L_p"), ("Cn_p", "N_p"),
+    ("CY_r", "Y_r"), ("Cl_r", "L_r"), ("Cn_r", "N_r"),
+)  # fmt: skip
+
+
+def to_coefficients(d: dict, *, rho, V, S, b, cbar, CL, CD) -> dict:
+    """Dimensionless stability-axis derivatives of the nonlinear aerodynamic model (core.dynamics) whose
+    linearisation about the reference gives the dimensional stability-axis derivatives ``d`` exactly.
+
+    The inverse of Etkin & Reid (1996) Tables 4.4 and 4.5 for that model: lift and drag CL, CD along and across
+    the velocity on q S with q = rho V^2 / 2 varying with the speed, constant thrust along the reference
+    velocity, alpha-dot terms per alphadot c/2V. So, with f = rho V S / 2::
+
+        X_u = -rho V S CD - f CD_u        Z_u = -rho V S CL - f CL_u        M_u = f c Cm_u
+        X_w = f (CL - CD_alpha)           Z_w = -f (CL_alpha + CD)          M_w = f c Cm_alpha
+        X_q = -f c/2 CD_q                 Z_q = -f c/2 CL_q                 M_q = f c^2/2 Cm_q
+        X_wdot = -f c/2V CD_alphadot      Z_wdot = -f c/2V CL_alphadot      M_wdot = f c^2/2V Cm_alphadot
+        Y_v = f CY_beta,  L_v = f b Cl_beta,  Y_p = f b/2 CY_p,  L_p = f b^2/2 Cl_p, ... (likewise N, r)
+
+    CL, CD: the reference lift and drag coefficients (the trim the model flies at). The derivative stands for
+    everything the data put in it: a propeller's thrust change with speed ends up in CD_u. Derivatives that
+    the model has no term for (u-dot ones in stability axes; cross-coupling ones such as X_v) are not kept.
+    rho [kg/m^3], V [m/s], S [m^2], b, cbar [m]; d in SI.
+    """
+    f = 0.5 * rho * V * S
+    k = lambda key: d.get(key, 0.0)  # noqa: E731
+    out = {"CL": CL, "CD": CD}
+    for coef, dim in _BACK:
+        axis = coef[1]  # L, D, Y (forces); m, l, n (moments)
+        scale = f * {"m": cbar, "l": b, "n": b}.get(axis, 1.0)
+        var = coef.split("_")[1]
+        if var in ("q", "p", "r"):
+            scale *= (cbar if var == "q" else b) / 2
+        elif var == "alphadot":
+            scale *= cbar / (2 * V)
+        sign = -1.0 if axis in "LD" else 1.0  # C_X = -CD, C_Z = -CL in stability axes at the reference
+        out[coef] = sign * k(dim) / scale
+    # the terms of the reference lift and drag in X_u, X_w, Z_u, Z_w (E&R Table 4.4)
+    out["CD_u"] -= 2 * CD
+    out["CL_u"] -= 2 * CL
+    out["CD_alpha"] += CL
+    out["CL_alpha"] -= CD
+    return out

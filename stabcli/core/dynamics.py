@@ -1,4 +1,4 @@
-"""Nonlinear 6-DOF rigid-body equations of motion with a linear aerodynamic model about a reference condition.
+"""Nonlinear 6-DOF rigid-body equations of motion with a coefficient aerodynamic model.
 
 Flat earth, constant gravity, constant density, SI units and radians. Body axes are the axes of the
 derivatives (``linear.py``): x at angle ``alpha_x`` to the reference velocity (0 for stability axes, the body
@@ -11,12 +11,12 @@ States (``STATES_EULER``, ``STATES_QUATERNION``)::
     quaternion:  x = (u, v, w, p, q, r, q0, q1, q2, q3, x_e, y_e, z_e)             13 states
 
 u, v, w [m/s] and p, q, r [rad/s] are TOTAL body-axis components (not perturbations); x_e, y_e, z_e [m] is
-the c.g. in the flat-earth frame (z_e down). Every function accepts one state of shape (n,) or a batch of
-shape (N, n).
+the c.g. in the flat-earth frame (z_e down). Controls (``CONTROLS``) are u_c = (elevator, aileron, rudder
+[rad] from the reference deflections, thrust [N]).
 
 Equations (Kroo ch. 3, Sec. 3.2.1-3.2.2, eqs. 3.6-3.7, with the full inertia tensor of eq. 3.4)::
 
-    m (V' + omega x V) = F_aero + F_thrust + m g_b
+    m (V' + omega x V) = F_aero + T t + m g_b
     [I] omega' + omega x ([I] omega) = M_aero
 
 Euler-angle kinematics: Kroo Sec. 3.1.2 / 3.2.2 (phi' = p + (q sin phi + r cos phi) tan theta, ...).
@@ -26,76 +26,104 @@ Aerospace Vehicle Dynamics (AIAA), eq. (4.77) with its norm-keeping term::
 
     q' = 1/2 Omega(p, q, r) q + k (1 - |q|^2) q
 
-with q0 the scalar part and the standard algebraic norm-correcting term k (1 - |q|^2) q (keep k dt < 1);
-nothing is renormalised between steps. Kroo's printed quaternion DCM (Sec. 3.1.3) lost its
-layout; the matrix used here is the standard one (``dcm_quaternion``), checked against the Euler-angle DCM
-in the tests.
+with q0 the scalar part (keep k dt < 1); nothing is renormalised between steps. Kroo's printed quaternion
+DCM (Sec. 3.1.3) lost its layout; the matrix used here is the standard one (``dcm_quaternion``), checked
+against the Euler-angle DCM in the tests.
 
-Aerodynamic model (the same dimensional Etkin & Reid derivatives as ``linear.py``)::
+Aerodynamic model (Kroo Sec. 3.4.3-3.4.4; Stevens & Lewis Sec. 2.3 for the axes). From the state::
 
-    [F; M]_aero+thrust = [F0; 0] + Dv (nu - nu0) + Da nu'
+    V = |(u, v, w)|,  alpha = atan2(w, u),  beta = asin(v / V),  q_bar = rho V^2 / 2
+    p_s, r_s = p cos(alpha) + r sin(alpha), -p sin(alpha) + r cos(alpha)      (stability-axis rates)
+    alphadot = (u w' - w u') / (u^2 + w^2)
 
-nu = (u, v, w, p, q, r), nu0 = (U0, 0, W0, 0, 0, 0); Dv[i, j] = d(X, Y, Z, L, M, N)_i / d nu_j from the keys
-``X_u`` ... ``N_r``; Da holds the acceleration derivatives X_udot, X_wdot, Z_udot, Z_wdot, M_udot, M_wdot
-(Z_wdot and M_wdot are the alpha-dot terms; u-dot ones arise from rotating axes). F0 = (m g sin theta0, 0,
--m g cos theta0) is the constant body-axis aerodynamic-plus-thrust force that balances the weight at the
-reference state; thrust is constant (fixed to the body, not varying with speed), and the reference drag it
-holds is part of F0 (the split between thrust and drag is not needed: both are constant body-axis forces).
-The accelerations enter linearly, so the equations are solved with a constant 6x6 mass matrix, exactly as
-``linear.longitudinal_matrix`` does::
+the coefficients, linear in the perturbations (``COEFFICIENTS``; stability-axis derivatives per rad, rates
+per p_s b/2V, q c/2V, r_s b/2V, alphadot c/2V, speed per (V - V0)/V0; the controls' from the file)::
 
-    [m I3 - Da_F   0  ] [V'    ]   [F0 + Dv_F (nu - nu0) + m g_b - m omega x V     ]
-    [  -Da_M      [I] ] [omega'] = [     Dv_M (nu - nu0) - omega x ([I] omega)     ]
+    CL = CL0 + CL_alpha (alpha - alpha_x) + CL_u (V - V0)/V0 + CL_q q c/2V + CL_alphadot alphadot c/2V + CL_de de
+    CD, Cm likewise (Cm0 = 0: the reference is trimmed);  CY, Cl, Cn from beta, p_s, r_s and the controls
 
-Linearising these equations about ``reference_state`` gives ``linear.longitudinal_matrix`` and
-``linear.lateral_matrix`` exactly (``linearize.py``; tests/core/test_dynamics.py), as long as the derivatives
-are those of a symmetric airplane (a cross-coupling derivative such as X_v or L_u enters this model but not
-those matrices).
+give lift and drag normal to and along the velocity in the plane of symmetry (stability axes), a side force
+along y, and moments about the stability axes, all on q_bar S (times b or c for moments), rotated to body
+axes by alpha::
+
+    X = q_bar S (-CD cos a + CL sin a) + T t_x      L = q_bar S b (Cl cos a - Cn sin a)
+    Z = q_bar S (-CD sin a - CL cos a) + T t_z      N = q_bar S b (Cl sin a + Cn cos a)
+
+Thrust T is constant along t, the reference velocity's direction (fixed in the body): at the reference it
+holds the drag and the weight's component along the path. The alpha-dot terms make u' and w' implicit, and
+they enter linearly, so each evaluation solves a 2x2 system for them before the moment equation.
+
+``derivatives.to_coefficients`` finds the coefficients from the file's (dimensional) derivatives so that
+linearising this model about ``reference_state`` gives ``linear.longitudinal_matrix`` and
+``linear.lateral_matrix`` exactly (``linearize.py``; tests/core/test_dynamics.py). Cross-coupling
+derivatives (X_v, L_u, ...) have no term here, as they have none in those matrices.
+
+The kernels are compiled with numba (``_rhs``, ``_integrate``); the whole fixed-step integration runs in
+compiled code, one aircraft after another (a batch is a Monte Carlo over coefficient sets).
 """
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from .linear import assemble
 
 STATES_EULER = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
 STATES_QUATERNION = ("u", "v", "w", "p", "q", "r", "q0", "q1", "q2", "q3", "x_e", "y_e", "z_e")
-
-_FORCES = ("X", "Y", "Z", "L", "M", "N")
-_VELOCITIES = ("u", "v", "w", "p", "q", "r")
-_ACCELERATIONS = ("X_udot", "X_wdot", "Z_udot", "Z_wdot", "M_udot", "M_wdot")  # the ones linear.py keeps
+CONTROLS = ("elevator", "aileron", "rudder", "thrust")
+COEFFICIENTS = (
+    "CL", "CD",
+    "CL_alpha", "CD_alpha", "Cm_alpha", "CL_u", "CD_u", "Cm_u", "CL_q", "CD_q", "Cm_q",
+    "CL_alphadot", "CD_alphadot", "Cm_alphadot",
+    "CY_beta", "Cl_beta", "Cn_beta", "CY_p", "Cl_p", "Cn_p", "CY_r", "Cl_r", "Cn_r",
+    "CL_de", "CD_de", "Cm_de", "CY_dr", "Cl_da", "Cn_da", "Cl_dr", "Cn_dr",
+)  # fmt: skip
+# positions in the packed parameter vector (``Params.packed``)
+_M, _G, _RHO, _S, _B, _C, _V0, _AX, _KQ, _TX, _TZ, _I, _IINV = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 20
 
 
 class Params(NamedTuple):
-    """Everything ``derivatives`` needs (build it with ``make_params``)."""
+    """Everything the model needs (build it with ``make_params``)."""
 
     m: float  # [kg]
     g: float  # [m/s^2]
     inertia: np.ndarray  # (3, 3) tensor [I] [kg m^2], Kroo eq. 3.4 (off-diagonals -Ixy, -Ixz, -Iyz)
-    Dv: np.ndarray  # (6, 6) d(X, Y, Z, L, M, N)/d(u, v, w, p, q, r) [SI]
-    Da: np.ndarray  # (6, 3) d(X, Y, Z, L, M, N)/d(u', v', w') [kg, kg m]
-    mass_matrix: np.ndarray  # (6, 6), see the module docstring
-    mass_matrix_inv: np.ndarray  # (6, 6)
-    F0: np.ndarray  # (3,) reference aerodynamic + thrust force, body axes [N]
-    nu0: np.ndarray  # (6,) reference (u, v, w, p, q, r)
-    theta0: float  # reference pitch attitude [rad]
+    coefficients: np.ndarray  # (len(COEFFICIENTS),), or (N, ...) one set per aircraft (Monte Carlo)
+    packed: np.ndarray  # the scalars and the inertia for the compiled kernels
+    V: float  # reference speed [m/s]
+    alpha_x: float  # angle of the x-axis to the reference velocity [rad]
     gamma0: float  # reference flight-path angle [rad]
+    theta0: float  # reference pitch attitude [rad]
+    thrust: float  # reference thrust [N]
     attitude: str  # 'euler' | 'quaternion'
-    quaternion_gain: float  # k of the norm-correcting term [1/s]
     min_cos_theta: float  # Euler kinematics raise ValueError where |cos(theta)| is below this
+
+    @property
+    def nu0(self) -> np.ndarray:
+        """Reference (u, v, w, p, q, r)."""
+        return np.array([self.V * math.cos(self.alpha_x), 0.0, self.V * math.sin(self.alpha_x), 0, 0, 0])
+
+    def reference_controls(self) -> np.ndarray:
+        return np.array([0.0, 0.0, 0.0, self.thrust])
 
 
 def make_params(
-    d: dict,
+    coefficients: dict,
     m: float,
     Ixx: float,
     Iyy: float,
     Izz: float,
     Ixz: float,
     V: float,
+    *,
+    rho: float,
+    S: float = 1.0,
+    b: float = 1.0,
+    c: float = 1.0,
     alpha_x: float = 0.0,
     gamma0: float = 0.0,
     g: float = 9.80665,
@@ -105,33 +133,35 @@ def make_params(
     quaternion_gain: float = 1.0,
     min_cos_theta: float = 1e-2,
 ) -> Params:
-    """Parameters of the nonlinear model from dimensional derivatives ``d`` (the mapping linear.py takes; keys
-    other than F_x with F in X..N and x in u..r, and the six u-dot/w-dot ones, are ignored), mass [kg],
-    inertias [kg m^2] in the derivative axes, speed V [m/s], alpha_x [rad] (angle of the derivative x-axis to
-    the velocity), gamma0 [rad], g [m/s^2].
+    """Parameters of the model: ``coefficients`` {name in COEFFICIENTS: value} (missing ones 0; CL is the
+    reference lift coefficient, CD the reference drag coefficient), mass [kg], inertias [kg m^2] in the model's
+    axes, reference speed V [m/s], density rho [kg/m^3], reference area S [m^2], span b and chord c [m],
+    alpha_x [rad] (angle of the model's x-axis to the velocity), gamma0 [rad], g [m/s^2].
 
+    The reference thrust T = q S CD + m g sin(gamma0) [N] holds the drag and the weight along the path; the
+    lift then balances the rest of the weight, so CL should be m g cos(gamma0) / (q S) (the reference state is
+    an equilibrium only then).
     min_cos_theta: 1e-2 is theta = 89.4 deg, where tan(theta) = 100 already amplifies the rates a hundredfold.
     quaternion_gain: k [1/s] of k (1 - |q|^2) q; keep k dt well below 1.
     """
     if attitude not in ("euler", "quaternion"):
         raise ValueError(f"attitude must be 'euler' or 'quaternion', not {attitude!r}")
-    get = lambda k: float(d.get(k, 0.0))  # noqa: E731
-    Dv = np.array([[get(f"{F}_{x}") for x in _VELOCITIES] for F in _FORCES])
-    Da = np.zeros((6, 3))
-    for key in _ACCELERATIONS:
-        F, x = key.split("_")
-        Da[_FORCES.index(F), "uvw".index(x[0])] = get(key)
+    unknown = set(coefficients) - set(COEFFICIENTS)
+    if unknown:
+        raise ValueError(f"not coefficients of the model: {sorted(unknown)}")
+    K = np.array([float(coefficients.get(k, 0.0)) for k in COEFFICIENTS])
     inertia = np.array([[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]], dtype=float)
-    E = np.zeros((6, 6))
-    E[:3, :3] = m * np.eye(3) - Da[:3]
-    E[3:, :3] = -Da[3:]
-    E[3:, 3:] = inertia
-    theta0 = alpha_x + gamma0
-    nu0 = np.array([V * np.cos(alpha_x), 0.0, V * np.sin(alpha_x), 0.0, 0.0, 0.0])
-    F0 = np.array([m * g * np.sin(theta0), 0.0, -m * g * np.cos(theta0)])
+    thrust = 0.5 * rho * V**2 * S * K[1] + m * g * math.sin(gamma0)
+    packed = np.concatenate(
+        [
+            [m, g, rho, S, b, c, V, alpha_x, quaternion_gain, math.cos(alpha_x), math.sin(alpha_x)],
+            inertia.ravel(),
+            np.linalg.inv(inertia).ravel(),
+        ]
+    )
     return Params(
-        float(m), float(g), inertia, Dv, Da, E, np.linalg.inv(E), F0, nu0, float(theta0), float(gamma0),
-        attitude, float(quaternion_gain), float(min_cos_theta),
+        float(m), float(g), inertia, K, packed, float(V), float(alpha_x), float(gamma0), float(alpha_x + gamma0),
+        float(thrust), attitude, float(min_cos_theta),
     )  # fmt: skip
 
 
@@ -186,85 +216,202 @@ def dcm_quaternion(quat) -> np.ndarray:
     return assemble(rows)
 
 
+# --- compiled kernels -------------------------------------------------------------------------------------
+@numba.njit(cache=True, fastmath=False)
+def _rhs(x, uc, K, P, quat, min_cos, dx):  # pragma: no cover - compiled; tested through ``derivatives``
+    """dx/dt of one state x into dx (the module docstring's equations); returns False where the Euler-angle
+    kinematics are singular (|cos(theta)| < min_cos: dx is then not filled)."""
+    u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
+    m, g = P[_M], P[_G]
+    # attitude: gravity direction (gx, gy, gz) in body axes, the DCM rows for the position rates
+    if quat:
+        q0, q1, q2, q3 = x[6], x[7], x[8], x[9]
+        gx, gy, gz = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
+        corr = P[_KQ] * (1.0 - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3))
+        dx[6] = -0.5 * (p * q1 + q * q2 + r * q3) + corr * q0
+        dx[7] = 0.5 * (p * q0 + r * q2 - q * q3) + corr * q1
+        dx[8] = 0.5 * (q * q0 - r * q1 + p * q3) + corr * q2
+        dx[9] = 0.5 * (r * q0 + q * q1 - p * q2) + corr * q3
+        b00, b01 = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2 * (q1 * q2 + q0 * q3)
+        b10, b11 = 2 * (q1 * q2 - q0 * q3), q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
+        b20, b21 = 2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1)
+        pos = 10
+    else:
+        ct = math.cos(x[7])
+        if abs(ct) < min_cos:
+            return False
+        sf, cf, st = math.sin(x[6]), math.cos(x[6]), math.sin(x[7])
+        sp, cp = math.sin(x[8]), math.cos(x[8])
+        gx, gy, gz = -st, sf * ct, cf * ct
+        qs = q * sf + r * cf
+        dx[6] = p + qs * st / ct
+        dx[7] = q * cf - r * sf
+        dx[8] = qs / ct
+        b00, b01 = ct * cp, ct * sp
+        b10, b11 = sf * st * cp - cf * sp, sf * st * sp + cf * cp
+        b20, b21 = cf * st * cp + sf * sp, cf * st * sp - sf * cp
+        pos = 9
+    # air data and the coefficients (module docstring)
+    uw2 = u * u + w * w
+    V = math.sqrt(uw2 + v * v)
+    a = math.atan2(w, u)
+    ca, sa = math.cos(a), math.sin(a)
+    beta = math.asin(v / V)
+    S, b, c = P[_S], P[_B], P[_C]
+    qS = 0.5 * P[_RHO] * V * V * S
+    da, du = a - P[_AX], (V - P[_V0]) / P[_V0]
+    ph, qh, rh = (p * ca + r * sa) * b / (2 * V), q * c / (2 * V), (-p * sa + r * ca) * b / (2 * V)
+    de, dail, drud, T = uc[0], uc[1], uc[2], uc[3]
+    CL = K[0] + K[2] * da + K[5] * du + K[8] * qh + K[23] * de
+    CD = K[1] + K[3] * da + K[6] * du + K[9] * qh + K[24] * de
+    Cm = K[4] * da + K[7] * du + K[10] * qh + K[25] * de
+    CY = K[14] * beta + K[17] * ph + K[20] * rh + K[26] * drud
+    Cl = K[15] * beta + K[18] * ph + K[21] * rh + K[27] * dail + K[29] * drud
+    Cn = K[16] * beta + K[19] * ph + K[22] * rh + K[28] * dail + K[30] * drud
+    # forces: everything but the alpha-dot terms, which are per (u', w'): alphadot = au u' + aw w'
+    RX = qS * (-CD * ca + CL * sa) + T * P[_TX] + m * (g * gx - (q * w - r * v))
+    RY = qS * CY + m * (g * gy - (r * u - p * w))
+    RZ = qS * (-CD * sa - CL * ca) + T * P[_TZ] + m * (g * gz - (p * v - q * u))
+    kad = qS * c / (2 * V)  # per alphadot
+    Xad = kad * (-K[12] * ca + K[11] * sa)
+    Zad = kad * (-K[12] * sa - K[11] * ca)
+    au, aw = -w / uw2, u / uw2
+    e00, e01, e10, e11 = m - Xad * au, -Xad * aw, -Zad * au, m - Zad * aw
+    det = e00 * e11 - e01 * e10
+    dx[0] = (e11 * RX - e01 * RZ) / det
+    dx[2] = (e00 * RZ - e10 * RX) / det
+    dx[1] = RY / m
+    alphadot = au * dx[0] + aw * dx[2]
+    # moments: stability axes -> body axes; Euler's equations with the full tensor
+    Ls, Ns = qS * b * Cl, qS * b * Cn
+    I = P[_I : _I + 9]
+    hx = I[0] * p + I[1] * q + I[2] * r
+    hy = I[3] * p + I[4] * q + I[5] * r
+    hz = I[6] * p + I[7] * q + I[8] * r
+    Mx = Ls * ca - Ns * sa - (q * hz - r * hy)
+    My = qS * c * (Cm + K[13] * alphadot * c / (2 * V)) - (r * hx - p * hz)
+    Mz = Ls * sa + Ns * ca - (p * hy - q * hx)
+    J = P[_IINV : _IINV + 9]
+    dx[3] = J[0] * Mx + J[1] * My + J[2] * Mz
+    dx[4] = J[3] * Mx + J[4] * My + J[5] * Mz
+    dx[5] = J[6] * Mx + J[7] * My + J[8] * Mz
+    # position: earth-frame velocity B^T (u, v, w)
+    dx[pos] = b00 * u + b10 * v + b20 * w
+    dx[pos + 1] = b01 * u + b11 * v + b21 * w
+    dx[pos + 2] = gx * u + gy * v + gz * w
+    return True
+
+
+@numba.njit(cache=True)
+def _rhs_batch(X, U, K, P, quat, min_cos, out):  # pragma: no cover - compiled
+    """_rhs for each row of X (N, n); U and K have N rows or one. Returns the first singular row or -1."""
+    for i in range(X.shape[0]):
+        ok = _rhs(X[i], U[i if U.shape[0] > 1 else 0], K[i if K.shape[0] > 1 else 0], P, quat, min_cos, out[i])
+        if not ok:
+            return i
+    return -1
+
+
+@numba.njit(cache=True)
+def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped):  # pragma: no cover - compiled
+    """Classical RK4 from each row of X0 (N, n) for ``steps`` steps of dt [s]; U (2 steps + 1, 4) are the
+    controls at the half steps. out (steps // every + 1, N, n) receives every ``every``-th state, last (N, n)
+    the final one; stopped[i] the step at which aircraft i met the Euler singularity (-1 if none; its later
+    states in out are NaN, last is where it stopped)."""
+    n = X0.shape[1]
+    x, y = np.empty(n), np.empty(n)
+    k1, k2, k3, k4 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for i in range(X0.shape[0]):
+        Ki = K[i if K.shape[0] > 1 else 0]
+        x[:] = X0[i]
+        out[0, i] = x
+        stopped[i] = -1
+        for s in range(steps):
+            ok = _rhs(x, U[2 * s], Ki, P, quat, min_cos, k1)
+            for j in range(n):
+                y[j] = x[j] + 0.5 * dt * k1[j]
+            ok = ok and _rhs(y, U[2 * s + 1], Ki, P, quat, min_cos, k2)
+            for j in range(n):
+                y[j] = x[j] + 0.5 * dt * k2[j]
+            ok = ok and _rhs(y, U[2 * s + 1], Ki, P, quat, min_cos, k3)
+            for j in range(n):
+                y[j] = x[j] + dt * k3[j]
+            ok = ok and _rhs(y, U[2 * s + 2], Ki, P, quat, min_cos, k4)
+            if not ok:
+                stopped[i] = s
+                out[(s + every) // every :, i] = np.nan
+                break
+            for j in range(n):
+                x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            if (s + 1) % every == 0:
+                out[(s + 1) // every, i] = x
+        last[i] = x
+
+
 # --- equations of motion ----------------------------------------------------------------------------------
 def states(params: Params) -> tuple[str, ...]:
     return STATES_EULER if params.attitude == "euler" else STATES_QUATERNION
 
 
-def derivatives(t, x, params: Params, forces=None) -> np.ndarray:
-    """dx/dt of state(s) x, shape (n,) or (N, n), n = 12 (Euler) or 13 (quaternion), per ``params.attitude``.
+def _singular(params: Params, theta) -> ValueError:
+    return ValueError(
+        f"Euler-angle kinematics are singular near theta = +/-90 deg: theta = {math.degrees(theta):.4g} deg, "
+        f"|cos(theta)| below {params.min_cos_theta:g}; integrate with attitude='quaternion'"
+    )
 
-    ``forces``: extra body-axis forces and moments (X, Y, Z, L, M, N) [N, N m], shape (6,) or (6, N), e.g. from
-    the controls. ``params.Dv`` may be a batch (N, 6, 6): one set of derivatives per aircraft (Monte Carlo).
 
-    Raises ValueError (Euler form) where |cos(theta)| < params.min_cos_theta: the Euler-angle rates are
-    singular at theta = +/-90 deg; use the quaternion form there.
-    """
+def _prepare(x, params: Params, controls):
     x = np.asarray(x, dtype=float)
     n = len(states(params))
     if x.shape[-1] != n:
         raise ValueError(f"the {params.attitude} state has {n} components, got shape {x.shape}")
-    P = params
-    shape = x.shape
-    X = np.ascontiguousarray(x.reshape(-1, n).T)  # components first, (n, N), each row contiguous
-    u, v, w, p, q, r = X[:6]
-    dX = np.empty_like(X)
-    if P.attitude == "euler":
-        phi, theta, psi = X[6:9]
-        ct = np.cos(theta)
-        if np.any(np.abs(ct) < P.min_cos_theta):
-            worst = np.degrees(np.ravel(theta)[np.argmin(np.abs(np.ravel(ct)))])
-            raise ValueError(
-                f"Euler-angle kinematics are singular near theta = +/-90 deg: theta = {worst:.4g} deg, "
-                f"|cos(theta)| below {P.min_cos_theta:g}; integrate with attitude='quaternion'"
-            )
-        sf, cf, st, sp, cp = np.sin(phi), np.cos(phi), np.sin(theta), np.sin(psi), np.cos(psi)
-        gx, gy, gz = -st, sf * ct, cf * ct  # gravity direction in body axes
-        qs = q * sf + r * cf
-        dX[6] = p + qs * st / ct
-        dX[7] = q * cf - r * sf
-        dX[8] = qs / ct
-        B = ((ct * cp, ct * sp, -st),
-             (sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct),
-             (cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct))  # fmt: skip
-        pos = 9
-    else:
-        q0, q1, q2, q3 = X[6:10]
-        gx, gy, gz = 2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
-        corr = P.quaternion_gain * (1.0 - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3))
-        dX[6] = -0.5 * (p * q1 + q * q2 + r * q3) + corr * q0
-        dX[7] = 0.5 * (p * q0 + r * q2 - q * q3) + corr * q1
-        dX[8] = 0.5 * (q * q0 - r * q1 + p * q3) + corr * q2
-        dX[9] = 0.5 * (r * q0 + q * q1 - p * q2) + corr * q3
-        B = ((q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2 * (q1 * q2 + q0 * q3), gx),
-             (2 * (q1 * q2 - q0 * q3), q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, gy),
-             (2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), gz))  # fmt: skip
-        pos = 10
-    # forces and moments: reference + derivatives x perturbation; the accelerations are in the mass matrix
-    dnu = X[:6] - P.nu0[:, None]
-    aero = P.Dv @ dnu if P.Dv.ndim == 2 else np.einsum("nij,jn->in", P.Dv, dnu)  # (6, N)
-    if forces is not None:
-        aero = aero + np.asarray(forces, dtype=float).reshape(6, -1)
-    hx, hy, hz = P.inertia @ X[3:6]  # angular momentum, Kroo eq. 3.4
-    m, g = P.m, P.g
-    R = np.empty_like(aero)
-    R[0] = P.F0[0] + m * (g * gx - (q * w - r * v))
-    R[1] = P.F0[1] + m * (g * gy - (r * u - p * w))
-    R[2] = P.F0[2] + m * (g * gz - (p * v - q * u))
-    R[3] = -(q * hz - r * hy)
-    R[4] = -(r * hx - p * hz)
-    R[5] = -(p * hy - q * hx)
-    R += aero
-    dX[:6] = P.mass_matrix_inv @ R
-    for i in range(3):  # earth-frame velocity B^T (u, v, w)
-        dX[pos + i] = B[0][i] * u + B[1][i] * v + B[2][i] * w
-    return dX.T.reshape(shape)
+    U = params.reference_controls() if controls is None else np.asarray(controls, dtype=float)
+    K = np.atleast_2d(params.coefficients)
+    return x, np.ascontiguousarray(x.reshape(-1, n)), np.ascontiguousarray(np.atleast_2d(U)), K
+
+
+def derivatives(t, x, params: Params, controls=None) -> np.ndarray:
+    """dx/dt of state(s) x, shape (n,) or (N, n), n = 12 (Euler) or 13 (quaternion), per ``params.attitude``.
+
+    ``controls``: (elevator, aileron, rudder [rad], thrust [N]), shape (4,) or (N, 4); default the reference
+    (no deflection, the reference thrust). ``params.coefficients`` may be a batch (N, ...): one set of
+    coefficients per aircraft (Monte Carlo). t is unused (the model is autonomous; it is there for ODE solvers).
+
+    Raises ValueError (Euler form) where |cos(theta)| < params.min_cos_theta: the Euler-angle rates are
+    singular at theta = +/-90 deg; use the quaternion form there.
+    """
+    x, X, U, K = _prepare(x, params, controls)
+    out = np.empty_like(X)
+    bad = _rhs_batch(X, U, K, params.packed, params.attitude == "quaternion", params.min_cos_theta, out)
+    if bad >= 0:
+        raise _singular(params, X[bad, 7])
+    return out.reshape(x.shape)
+
+
+def integrate(params: Params, x0, dt: float, steps: int, controls=None, every: int = 1) -> np.ndarray:
+    """Classical fixed-step 4th-order Runge-Kutta from x0 ((n,) or a batch (N, n)) for ``steps`` steps of dt [s],
+    compiled. ``controls``: (4,) held, or (2 steps + 1, 4) at t0, t0 + dt/2, t0 + dt, ... (the times RK4
+    samples); default the reference. Returns the trajectory every ``every`` steps, shape
+    (steps // every + 1, *x0.shape), the initial state first. Raises ValueError at the Euler singularity."""
+    x0, X0, U, K = _prepare(x0, params, controls)
+    if U.shape[0] == 1:
+        U = np.repeat(U, 2 * steps + 1, axis=0)
+    if U.shape != (2 * steps + 1, 4):
+        raise ValueError(f"controls need shape (4,) or ({2 * steps + 1}, 4), got {U.shape}")
+    out, last = np.empty((steps // every + 1, *X0.shape)), np.empty_like(X0)
+    stopped = np.empty(X0.shape[0], dtype=np.int64)
+    quat = params.attitude == "quaternion"
+    _integrate(X0, U, K, params.packed, quat, params.min_cos_theta, float(dt), int(steps), int(every), out, last,
+               stopped)  # fmt: skip
+    if np.any(stopped >= 0):
+        raise _singular(params, last[int(np.argmax(stopped >= 0)), 7])
+    return out.reshape(out.shape[0], *x0.shape)
 
 
 def reference_state(params: Params) -> tuple[np.ndarray, np.ndarray]:
     """The steady straight reference flight (u = U0, w = W0, theta = theta0, all else 0, at the origin) and the
-    residual there: dx/dt of the dynamic states (all but the position), which is zero up to round-off by
-    construction. The position rates are (V cos gamma0, 0, -V sin gamma0), not part of the residual."""
+    residual there: dx/dt of the dynamic states (all but the position), zero up to round-off when CL holds the
+    weight. The position rates are (V cos gamma0, 0, -V sin gamma0), not part of the residual."""
     x = np.zeros(len(states(params)))
     x[:6] = params.nu0
     if params.attitude == "euler":
@@ -272,24 +419,3 @@ def reference_state(params: Params) -> tuple[np.ndarray, np.ndarray]:
     else:
         x[6:10] = euler_to_quaternion(0.0, params.theta0, 0.0)
     return x, derivatives(0.0, x, params)[:-3]
-
-
-# --- integration ------------------------------------------------------------------------------------------
-def rk4(f, x0, dt: float, steps: int, t0: float = 0.0, every: int = 1) -> np.ndarray:
-    """Classical fixed-step 4th-order Runge-Kutta of dx/dt = f(t, x) from x0 ((n,) or a batch (N, n));
-    returns the trajectory every ``every`` steps, shape (steps // every + 1, *x0.shape), the initial state first
-    (a long batched run then keeps only what is asked for)."""
-    x = np.array(x0, dtype=float)
-    out = np.empty((steps // every + 1, *x.shape))
-    out[0] = x
-    t = t0
-    for i in range(steps):
-        k1 = f(t, x)
-        k2 = f(t + dt / 2, x + dt / 2 * k1)
-        k3 = f(t + dt / 2, x + dt / 2 * k2)
-        k4 = f(t + dt, x + dt * k3)
-        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        t = t0 + (i + 1) * dt
-        if (i + 1) % every == 0:
-            out[(i + 1) // every] = x
-    return out

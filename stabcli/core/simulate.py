@@ -1,7 +1,8 @@
 """Time responses of the nonlinear 6-DOF model (core.dynamics): control inputs, trim, fixed-step integration.
 
-SI units and radians. Inputs are shapes in time (step, pulse, doublet) of the elevator, aileron and rudder;
-their forces come from the control derivatives in stability axes, rotated into the model's axes.
+SI units and radians. Inputs are shapes in time (step, pulse, doublet) of the elevator, aileron and rudder,
+added to the trim deflections; the model (core.dynamics) turns them into forces through the control
+derivatives.
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ from typing import NamedTuple
 import numpy as np
 
 from . import dynamics
-from .linear import rotation
 
 CONTROLS = ("elevator", "aileron", "rudder")
 
@@ -38,84 +38,65 @@ class Input(NamedTuple):
         )
 
 
-def control_forces(deflections: dict, derivs: dict, q_bar: float, S: float, b: float, c: float, eps: float):
-    """Body-axis (X, Y, Z, L, M, N) [N, N m] from deflections [rad] (arrays of the same shape) and control
-    derivatives per rad in stability axes (CL_de, CD_de, Cm_de, CY_dr, Cl_da, Cn_da, Cl_dr, Cn_dr); eps [rad]
-    turns stability axes into the model's axes (-alpha0 for body axes, 0 for stability axes)."""
-    k = lambda key: derivs.get(key, 0.0)  # noqa: E731
-    de, da, dr = (np.asarray(deflections.get(n, 0.0), dtype=float) for n in CONTROLS)
-    X = -q_bar * S * k("CD_de") * de
-    Z = -q_bar * S * k("CL_de") * de
-    M = q_bar * S * c * k("Cm_de") * de
-    Y = q_bar * S * k("CY_dr") * dr
-    L = q_bar * S * b * (k("Cl_da") * da + k("Cl_dr") * dr)
-    N = q_bar * S * b * (k("Cn_da") * da + k("Cn_dr") * dr)
-    C = rotation(eps)
-    X, Z = C[0, 0] * X + C[0, 1] * Z, C[1, 0] * X + C[1, 1] * Z
-    L, N = C[0, 0] * L + C[0, 1] * N, C[1, 0] * L + C[1, 1] * N
-    return np.stack(np.broadcast_arrays(X, Y, Z, L, M, N))
-
-
 class NoConvergence(ValueError):
     def __init__(self, message, residual):
         super().__init__(message)
         self.residual = residual
 
 
-def trim_level(params, thrust_axis=(1.0, 0.0, 0.0), pitch_control=None, tol=1e-10, iterations=20):
-    """Steady level flight of the nonlinear model at the reference speed: Newton on (angle of attack, pitch
-    control, thrust) so that u', w', q' = 0 (Kroo 3.4.2's reference condition). ``pitch_control(d)`` gives the
-    generalized forces (6,) of a pitch-control deflection d [rad]; without one, the pitching-moment balance is
-    taken as found (the model's own reference). Returns (state, deflection [rad], thrust [N], residual)."""
-    V = float(np.hypot(params.nu0[0], params.nu0[2]))
-    alpha_x = math.atan2(params.nu0[2], params.nu0[0])
-    axis = np.array([*thrust_axis, 0.0, 0.0, 0.0])
+def trim_level(params, pitch_control: bool = True, tol=1e-10, iterations=20):
+    """Steady flight of the nonlinear model along the reference path at the reference speed: Newton on (angle
+    of attack, elevator, thrust) so that u', w', q' = 0 (Kroo 3.4.2's reference condition). Without a pitch
+    control (no Cm_de) the elevator stays at 0 and q' is what it is. Returns (state, elevator [rad], thrust [N],
+    residual (u', w', q'))."""
+    V, gamma0 = params.V, params.gamma0
+    x, _ = dynamics.reference_state(params)
 
     def residual(z):
-        a, d, T = z
-        x, _ = dynamics.reference_state(params)
-        x[0], x[2] = V * math.cos(a), V * math.sin(a)
-        theta = a + params.gamma0
+        a, de, T = z
+        y = x.copy()
+        y[0], y[2] = V * math.cos(a), V * math.sin(a)
         if params.attitude == "euler":
-            x[7] = theta
+            y[7] = a + gamma0
         else:
-            x[6:10] = dynamics.euler_to_quaternion(0.0, theta, 0.0)
-        f = T * axis + (pitch_control(d) if pitch_control else 0.0)
-        r = dynamics.derivatives(0.0, x, params, forces=f)
-        return np.array([r[0], r[2], r[4]]), x
+            y[6:10] = dynamics.euler_to_quaternion(0.0, a + gamma0, 0.0)
+        r = dynamics.derivatives(0.0, y, params, controls=(de, 0.0, 0.0, T))
+        return np.array([r[0], r[2], r[4]]), y
 
-    z = np.array([alpha_x, 0.0, 0.0])
+    z = np.array([params.alpha_x, 0.0, params.thrust])
     scale = np.array([params.g, params.g, 1.0])
+    steps = (1e-6, 1e-6, params.m * params.g * 1e-6)
     for _ in range(iterations):
-        r, x = residual(z)
+        r, y = residual(z)
         if np.all(np.abs(r) <= tol * scale):
-            return x, z[1], z[2], r
+            return y, z[1], z[2], r
         J = np.empty((3, 3))
-        for j, h in enumerate((1e-6, 1e-6, params.m * params.g * 1e-6)):
+        for j, h in enumerate(steps):
             dz = np.zeros(3)
             dz[j] = h
             J[:, j] = (residual(z + dz)[0] - residual(z - dz)[0]) / (2 * h)
-        if pitch_control is None:  # no pitch control: alpha and thrust from u' and w'; q' is what it is
+        if not pitch_control:  # alpha and thrust from u' and w'; q' is what it is
             J[:, 1], J[2, 1] = 0.0, 1.0
-        z = z - np.linalg.solve(J, r)
+        try:
+            z = z - np.linalg.solve(J, r)
+        except np.linalg.LinAlgError:
+            break
     raise NoConvergence(f"the trim did not converge in {iterations} Newton steps", r)
 
 
-def run(params, x0, dt: float, duration: float, forces_at=None, every: int = 1, on_progress=None):
-    """Integrate from x0 ((n,) or a batch (N, n)) with fixed-step RK4 [dt s] for ``duration`` s; forces_at(t)
-    gives the extra forces (6,) or (6, N). Returns (times (k,), states (k, ...)) every ``every`` steps.
-    on_progress(fraction) is called after each of 20 segments (a progress bar for long runs)."""
+def run(params, x0, dt: float, duration: float, controls_at=None, every: int = 1, on_progress=None):
+    """Integrate from x0 ((n,) or a batch (N, n)) with fixed-step RK4 [dt s] for ``duration`` s;
+    controls_at(t) gives the controls (elevator, aileron, rudder [rad], thrust [N]) at times t (k,) as (k, 4)
+    (default the reference). Returns (times (k,), states (k, ...)) every ``every`` steps. on_progress(fraction)
+    is called after each of 20 segments (a progress bar for long runs)."""
     steps = round(duration / dt)
     pieces, done, x, parts = [], 0, np.array(x0, dtype=float), 20 if on_progress else 1
     size = -(-steps // (parts * every)) * every  # steps per segment, a multiple of ``every``
     while done < steps or not pieces:
         n = min(size, steps - done)
-        t0 = done * dt
-
-        def f(t, y):
-            return dynamics.derivatives(t, y, params, forces=None if forces_at is None else forces_at(t))
-
-        out = dynamics.rk4(f, x, dt, n, t0=t0, every=every)
+        t = (done + np.arange(2 * n + 1) / 2) * dt  # the times RK4 samples: steps and half steps
+        controls = None if controls_at is None else controls_at(t)
+        out = dynamics.integrate(params, x, dt, n, controls, every=every)
         pieces.append(out if not pieces else out[1:])
         x, done = out[-1], done + n
         if on_progress:

@@ -1,9 +1,9 @@
 """The nonlinear 6-DOF model (core.dynamics) against the analytic linear model, and its attitude kinematics.
 
-The acceptance test: linearising the nonlinear equations numerically about their reference state
-(core.linearize, central differences at several steps, Kroo Sec. 3.4.2) gives the A matrices of
-analysis.linear_systems for both 747 data sets, in stability axes (Etkin & Reid) and in body axes at
-alpha0 = 4.6 deg with primed lateral derivatives (CR-2144).
+The acceptance test: linearising the nonlinear equations (coefficient aerodynamics on q S) numerically about
+their reference state (core.linearize, central differences at several steps, Kroo Sec. 3.4.2) gives the A
+matrices of analysis.linear_systems for every aircraft file: stability axes (Etkin & Reid 747, Navion in both
+forms) and body axes (CR-2144 747 at alpha0 = 4.6 deg, A-7A at 11.2 deg, NT-33A), primed or not.
 """
 
 from __future__ import annotations
@@ -13,11 +13,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import repo_files
 from scipy.linalg import expm
 
 from stabcli import load_aircraft
-from stabcli.analysis import dimensional_derivatives, linear_systems
+from stabcli.analysis import dimensional_derivatives, linear_systems, nonlinear_params
+from stabcli.core import derivatives as dv
 from stabcli.core import dynamics as dy
+from stabcli.core import linear
 from stabcli.core import linearize as lz
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "aircraft"
@@ -28,17 +31,14 @@ DT, STEPS = 0.01, 2000  # 20 s
 
 
 def params_of(ac, attitude="euler"):
-    d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
-    f = ac.flight
-    alpha_x = f.alpha0 if ac.aero.axes == "body" else 0.0
-    return dy.make_params(d, m, Ixx, Iyy, Izz, Ixz, f.speed, alpha_x, f.gamma0, ac.gravity, attitude=attitude)
+    return nonlinear_params(ac, attitude)
 
 
 def perturbed(params, dalpha, p):
     """The reference state with the angle of attack raised by dalpha [rad] at the same speed and roll rate p."""
     x, _ = dy.reference_state(params)
-    V = np.hypot(params.nu0[0], params.nu0[2])
-    alpha = math.atan2(params.nu0[2], params.nu0[0]) + dalpha
+    V = params.V
+    alpha = params.alpha_x + dalpha
     x[0], x[2], x[3] = V * math.cos(alpha), V * math.sin(alpha), p
     return x
 
@@ -58,19 +58,19 @@ def case(request):
     pe, pq = params_of(ac), params_of(ac, "quaternion")
     starts = [perturbed(pe, math.radians(2.0), math.radians(5.0))]
     starts += [perturbed(pe, math.radians(0.1 * e), math.radians(0.25 * e)) for e in EPS]
-    euler = dy.rk4(lambda t, x: dy.derivatives(t, x, pe), np.array(starts), DT, STEPS)
-    quat = dy.rk4(lambda t, x: dy.derivatives(t, x, pq), to_quaternion_state(starts[0])[None], DT, STEPS)
+    euler = dy.integrate(pe, np.array(starts), DT, STEPS)
+    quat = dy.integrate(pq, to_quaternion_state(starts[0])[None], DT, STEPS)
     return {"name": request.param, "ac": ac, "euler_params": pe, "quat_params": pq, "euler": euler, "quat": quat}
 
 
 # --- equilibrium and linearisation ---------------------------------------------------------------------------
 @pytest.mark.parametrize("attitude", ["euler", "quaternion"])
 def test_reference_state_is_an_equilibrium(case, attitude):
-    """By construction (F0 balances the weight) the residual is round-off: accelerations / g below 1e-9 and
-    angular accelerations / (g / V) below 1e-9."""
+    """By construction (CL holds the weight, thrust the drag) the residual is round-off: accelerations / g below
+    1e-9 and angular accelerations / (g / V) below 1e-9."""
     p = case["euler_params"] if attitude == "euler" else case["quat_params"]
     x, res = dy.reference_state(p)
-    V = np.hypot(p.nu0[0], p.nu0[2])
+    V = p.V
     assert np.max(np.abs(res[:3])) / p.g < 1e-9
     assert np.max(np.abs(res[3:6])) / (p.g / V) < 1e-9
     assert np.max(np.abs(res[6:])) < 1e-12  # attitude rates
@@ -79,11 +79,14 @@ def test_reference_state_is_an_equilibrium(case, attitude):
     assert rates == pytest.approx([V * math.cos(p.gamma0), 0.0, -V * math.sin(p.gamma0)], abs=1e-9 * V)
 
 
-def test_linearisation_reproduces_linear_systems(case):
+@pytest.mark.parametrize("name", repo_files("aircraft/*.yaml"))
+def test_linearisation_reproduces_linear_systems(name):
     """Acceptance: the central-difference Jacobian of the nonlinear model equals linear_systems' A matrices.
-    Measured: entries to ~7e-13 of the largest entry, eigenvalues to ~1e-11 relative (both files); the
-    brief asks 1e-4, asserted 1e-8. The cross blocks (longitudinal <-> lateral) vanish exactly."""
-    p = case["euler_params"]
+    Measured: entries to 7e-13 (747 files) to 3e-12 (Navion) of the largest entry, eigenvalues to ~1e-11
+    relative; the issue asks 1e-4, asserted 1e-8 (round-off of the differences at the 1e-5 step is ~1e-10).
+    The cross blocks (longitudinal <-> lateral) vanish exactly."""
+    ac = load_aircraft(name)
+    p = params_of(ac)
     x0, _ = dy.reference_state(p)
     jac = lz.jacobian(lambda x: dy.derivatives(0.0, x, p), x0, steps=(1e-2, 1e-3, 1e-4, 1e-5))
     # central differences: the disagreement between successive steps falls as h^2 (x100 per decade) down to
@@ -91,7 +94,7 @@ def test_linearisation_reproduces_linear_systems(case):
     assert jac.agreement[1] / jac.agreement[0] == pytest.approx(1e-2, rel=0.05)
     assert jac.agreement[-1] < 1e-8
     assert lz.coupling(jac.J) < 1e-12
-    systems = {s.motion: s.A for s in linear_systems(case["ac"])}
+    systems = {s.motion: s.A for s in linear_systems(ac)}
     for motion, A_num in zip(("longitudinal", "lateral"), lz.split(jac.J), strict=True):
         A = systems[motion]
         assert np.max(np.abs(A_num - A)) / np.max(np.abs(A)) < 1e-8, motion
@@ -128,9 +131,9 @@ def test_small_perturbation_follows_the_linear_model(case):
     """Perturbation 0.1 deg alpha and 0.25 deg/s roll rate (and half of it), 20 s, against x(t) = expm(A t) x(0)
     of linear_systems. Linearity predicts a difference of second order: relative to the response it is of
     the order of the perturbation angles (here up to ~0.5 deg of bank = 0.009 rad), and halving the
-    perturbation quarters it. Measured (both files): up to 1.8 % (747) / 0.8 % (CR-2144) of each state's
-    largest excursion at the full amplitude, 0.9 % / 0.4 % at half; asserted < 3 %, and the ratio of the
-    absolute differences 4 +/- 0.05 for every state (measured 3.99-4.00)."""
+    perturbation quarters it. Measured (both files, coefficient aerodynamics): up to 1.9 % (747) / 0.9 %
+    (CR-2144) of each state's largest excursion at the full amplitude, 1.0 % / 0.5 % at half; asserted < 3 %,
+    and the ratio of the absolute differences 4 +/- 0.05 for every state (measured 3.99-4.00)."""
     x0, _ = dy.reference_state(case["euler_params"])
     systems = {s.motion: s.A for s in linear_systems(case["ac"])}
     every = 100  # compare each second
@@ -155,11 +158,11 @@ def test_pull_up_through_vertical():
     ac = load_aircraft(str(AIRCRAFT / "747.yaml"))
     _, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
     g, V0, q, th0 = ac.gravity, 100.0, 0.2, math.radians(60.0)
-    pq = dy.make_params({}, m, Ixx, Iyy, Izz, Ixz, V0, attitude="quaternion", g=g)._replace(F0=np.zeros(3))
+    pq = dy.make_params({}, m, Ixx, Iyy, Izz, Ixz, V0, rho=0.0, attitude="quaternion", g=g)  # no air
     x = np.zeros(13)
     x[0], x[4], x[6:10] = V0, q, dy.euler_to_quaternion(0.0, th0, 0.0)
     n = 600
-    traj = dy.rk4(lambda t, s: dy.derivatives(t, s, pq), x, DT, n)
+    traj = dy.integrate(pq, x, DT, n)
     t = np.arange(n + 1) * DT
     th = th0 + q * t
     assert math.degrees(th[-1]) == pytest.approx(60 + math.degrees(1.2))
@@ -178,21 +181,25 @@ def test_pull_up_through_vertical():
 
     pe = pq._replace(attitude="euler")
     xe = np.concatenate([x[:6], [0.0, th0, 0.0], x[10:]])
-    with pytest.raises(ValueError, match="singular near theta"):
-        dy.rk4(lambda t, s: dy.derivatives(t, s, pe), xe, DT, n)
+    with pytest.raises(ValueError, match=r"singular near theta = \+/-90 deg: theta = 89\.\d+ deg"):
+        dy.integrate(pe, xe, DT, n)
 
 
 # --- pieces ---------------------------------------------------------------------------------------------------
-def test_euler_kinematics_reject_the_singularity_and_bad_shapes():
-    p = dy.make_params({}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0)
+def test_euler_kinematics_reject_the_singularity_and_bad_input():
+    p = dy.make_params({}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0, rho=1.0)
     x = np.zeros(12)
-    x[7] = math.pi / 2
+    x[0], x[7] = 10.0, math.pi / 2
     with pytest.raises(ValueError, match="quaternion"):
         dy.derivatives(0.0, x, p)
     with pytest.raises(ValueError, match="12 components"):
         dy.derivatives(0.0, np.zeros(13), p)
     with pytest.raises(ValueError, match="attitude"):
-        dy.make_params({}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0, attitude="dcm")
+        dy.make_params({}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0, rho=1.0, attitude="dcm")
+    with pytest.raises(ValueError, match="Cm_beta"):
+        dy.make_params({"Cm_beta": 1.0}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0, rho=1.0)
+    with pytest.raises(ValueError, match="controls need shape"):
+        dy.integrate(p, np.zeros(12), 0.01, 3, controls=np.zeros((3, 4)))
 
 
 def test_attitude_conversions_round_trip_and_match():
@@ -210,13 +217,17 @@ def test_attitude_conversions_round_trip_and_match():
     assert dy.dcm_euler(0.0, 0.3, 0.0)[:, 0] == pytest.approx([math.cos(0.3), 0.0, math.sin(0.3)])
 
 
-def test_rk4_is_fourth_order_on_a_batch():
-    A = np.array([[0.0, 1.0], [-4.0, -0.4]])
-    x0 = np.array([[1.0, 0.0], [0.0, 1.0], [0.5, -2.0]])
-    exact = x0 @ expm(A * 2.0).T
-    errs = [np.max(np.abs(dy.rk4(lambda t, x: x @ A.T, x0, 2.0 / n, n)[-1] - exact)) for n in (50, 100)]
-    assert dy.rk4(lambda t, x: x @ A.T, x0, 0.1, 3).shape == (4, 3, 2)
-    assert errs[0] / errs[1] == pytest.approx(16, rel=0.1)
+def test_rk4_is_fourth_order_on_a_batch(case):
+    """The compiled RK4 on the full model (the 2 deg / 5 deg/s manoeuvre and a small perturbation, 10 s): its
+    error against a 0.0025 s run falls 16-fold when the step halves from 0.04 to 0.02 s (measured 16.0-16.3
+    for the states that move; asserted 16 +/- 1.5, the 4th-order ratio)."""
+    p = case["euler_params"]
+    x0 = np.array([perturbed(p, math.radians(2.0), math.radians(5.0)), perturbed(p, 1e-3, 1e-3)])
+    fine = dy.integrate(p, x0, 0.0025, 4000)[-1]
+    errs = [np.abs(dy.integrate(p, x0, dt, round(10 / dt))[-1] - fine) for dt in (0.04, 0.02)]
+    moving = errs[1] > 1e-12 * np.abs(fine).max()
+    assert np.all((errs[0] / errs[1])[moving] == pytest.approx(16, abs=1.5))
+    assert dy.integrate(p, x0, 0.1, 3).shape == (4, 2, 12)
 
 
 def test_jacobian_and_split():
@@ -232,3 +243,163 @@ def test_jacobian_and_split():
     lon, lat = lz.split(J)
     assert lon[1, 3] == J[2, 7]  # d w' / d theta
     assert lat[3, 2] == J[6, 5]  # d phi' / d r
+
+
+# --- the coefficient aerodynamic model ----------------------------------------------------------------------
+COEFFS = {"CL": 0.5, "CD": 0.03, "CL_alpha": 5.0, "CD_alpha": 0.3, "Cm_alpha": -1.0, "CL_u": 0.1, "CD_u": 0.02,
+          "CL_q": 6.0, "Cm_q": -20.0, "CL_alphadot": 2.0, "Cm_alphadot": -6.0, "CY_beta": -0.9, "Cl_beta": -0.1,
+          "Cn_beta": 0.15, "Cl_p": -0.45, "Cn_p": -0.05, "Cl_r": 0.12, "Cn_r": -0.2}  # fmt: skip
+SMALL = {"m": 1000.0, "Ixx": 1200.0, "Iyy": 1800.0, "Izz": 2800.0, "Ixz": 90.0, "V": 60.0}  # a light airplane
+RHO, S, B, C = 1.1, 16.0, 11.0, 1.5
+
+
+def small(alpha_x=0.0, **coeffs):
+    """The light airplane, its lift coefficient the level-flight one unless given."""
+    q_S = 0.5 * RHO * SMALL["V"] ** 2 * S
+    coefficients = {**COEFFS, "CL": SMALL["m"] * 9.80665 / q_S, **coeffs}
+    return dy.make_params(coefficients, *SMALL.values(), rho=RHO, S=S, b=B, c=C, alpha_x=alpha_x)
+
+
+def state_at(params, V, alpha, beta=0.0, p=0.0, q=0.0, r=0.0):
+    """Wings level, theta = 0, velocity (V, alpha, beta) with alpha from the model's x-axis."""
+    x = np.zeros(12)
+    x[:3] = V * math.cos(alpha) * math.cos(beta), V * math.sin(beta), V * math.sin(alpha) * math.cos(beta)
+    x[3:6] = p, q, r
+    return x
+
+
+@pytest.mark.parametrize("alpha_x", [0.0, math.radians(6.0)])
+def test_lift_and_drag_are_normal_to_and_along_the_velocity_on_q_S(alpha_x):
+    """Kroo Sec. 3.4.4 / Stevens & Lewis Sec. 2.3, from first principles: at 1.3 V0 and 8 deg above the reference
+    angle of attack (no rates, no q terms; alpha-dot ones set to 0, as they act through the accelerations, see
+    the next tests), the aerodynamic force (m V' - weight - thrust)
+    projected on the velocity is -q S CD and normal to it (upwards in the plane of symmetry) q S CL, with
+    q = rho V^2 / 2 at the new speed and the coefficients CL0 + CL_alpha da + CL_u dV/V0 (likewise CD); the
+    pitching moment q S c Cm. Exact up to round-off (asserted 1e-10 relative)."""
+    P = small(alpha_x, CL_alphadot=0.0, Cm_alphadot=0.0)
+    V, da = 1.3 * SMALL["V"], math.radians(8.0)
+    a = alpha_x + da
+    x = state_at(P, V, a)
+    dx = dy.derivatives(0.0, x, P)
+    m, g, (cx, cz) = P.m, P.g, (math.cos(alpha_x), math.sin(alpha_x))
+    F = m * dx[:3] - m * g * np.array([0.0, 0.0, 1.0]) - P.thrust * np.array([cx, 0.0, cz])
+    qS = 0.5 * RHO * V**2 * S
+    K = P.coefficients
+    CL = K[0] + COEFFS["CL_alpha"] * da + COEFFS["CL_u"] * 0.3
+    CD = COEFFS["CD"] + COEFFS["CD_alpha"] * da + COEFFS["CD_u"] * 0.3
+    along, up = np.array([math.cos(a), 0.0, math.sin(a)]), np.array([math.sin(a), 0.0, -math.cos(a)])
+    assert F @ along == pytest.approx(-qS * CD, rel=1e-10)
+    assert F @ up == pytest.approx(qS * CL, rel=1e-10)
+    assert F[1] == pytest.approx(0.0, abs=1e-9 * qS)
+    M = P.inertia @ dx[3:6]  # no rates: I omega' = M
+    assert M == pytest.approx([0.0, qS * C * COEFFS["Cm_alpha"] * da, 0.0], abs=1e-9 * qS * C)
+
+
+def test_sideslip_and_stability_axis_rates_give_the_lateral_moments():
+    """At alpha = 10 deg and beta = 3 deg, with body rates chosen so that the stability-axis rates are
+    (p_s, r_s) = (0.2, 0) rad/s: the side force is q S CY_beta beta along y, and the rolling and yawing moments
+    about the stability axes are q S b (Cl_beta beta + Cl_p p_s b/2V) and likewise Cn (asserted 1e-9 relative;
+    the gyroscopic term omega x I omega is added back)."""
+    P = small(CL_alphadot=0.0, Cm_alphadot=0.0)
+    V, a, beta, ps = SMALL["V"], math.radians(10.0), math.radians(3.0), 0.2
+    p, r = ps * math.cos(a), ps * math.sin(a)  # body rates of a pure stability-axis roll
+    x = state_at(P, V, a, beta, p=p, r=r)
+    dx = dy.derivatives(0.0, x, P)
+    w = x[3:6]
+    M = P.inertia @ dx[3:6] + np.cross(w, P.inertia @ w)
+    qS, ph = 0.5 * RHO * V**2 * S, ps * B / (2 * V)
+    Cl = COEFFS["Cl_beta"] * beta + COEFFS["Cl_p"] * ph
+    Cn = COEFFS["Cn_beta"] * beta + COEFFS["Cn_p"] * ph
+    Ls, Ns = M[0] * math.cos(a) + M[2] * math.sin(a), -M[0] * math.sin(a) + M[2] * math.cos(a)
+    assert Ls == pytest.approx(qS * B * Cl, rel=1e-9)
+    assert Ns == pytest.approx(qS * B * Cn, rel=1e-9)
+    u, _, ww = x[:3]
+    Y = P.m * (dx[1] + r * u - p * ww)  # m (v' + r u - p w) = Y + m g_y, g_y = 0 wings level
+    assert Y == pytest.approx(qS * COEFFS["CY_beta"] * beta, rel=1e-9)
+
+
+def test_alpha_dot_terms_are_solved_with_the_accelerations():
+    """The alpha-dot lift and moment depend on u' and w', which depend on them: the model solves the two
+    together. Check the returned accelerations satisfy the implicit equations: with alphadot = (u w' - w u') /
+    (u^2 + w^2) from the result, m w' (no rates, theta = 0) equals the weight plus the lift with
+    CL_alphadot alphadot c/2V and the drag along the velocity (asserted 1e-10 relative)."""
+    P = small()
+    V, a = SMALL["V"], math.radians(5.0)
+    x = state_at(P, V, a)
+    dx = dy.derivatives(0.0, x, P)
+    u, w = x[0], x[2]
+    alphadot = (u * dx[2] - w * dx[0]) / (u * u + w * w)
+    assert abs(alphadot) > 0.1  # the airplane is far from trim: the term matters
+    qS = 0.5 * RHO * V**2 * S
+    CL = P.coefficients[0] + COEFFS["CL_alpha"] * a + COEFFS["CL_alphadot"] * alphadot * C / (2 * V)
+    CD = COEFFS["CD"] + COEFFS["CD_alpha"] * a
+    Z = qS * (-CD * math.sin(a) - CL * math.cos(a))
+    assert P.m * dx[2] == pytest.approx(Z + P.m * P.g, rel=1e-10)
+    Cm = COEFFS["Cm_alpha"] * a + COEFFS["Cm_alphadot"] * alphadot * C / (2 * V)
+    assert (P.inertia @ dx[3:6])[1] == pytest.approx(qS * C * Cm, rel=1e-10)
+
+
+def test_coefficients_from_dimensional_derivatives_round_trip():
+    """derivatives.to_coefficients inverts from_coefficients (Etkin & Reid Tables 4.4-4.5, constant thrust) for
+    random coefficient sets: 200 draws, every coefficient back to 1e-12 (relative, or absolute near 0)."""
+    rng = np.random.default_rng(4)
+    # all but the reference values, the controls' and the two the file format has no key for
+    names = [k for k in dy.COEFFICIENTS if k not in ("CL", "CD", "CD_q", "CD_alphadot") and "_d" not in k]
+    for _ in range(200):
+        c = dict(zip(names, rng.normal(0.0, 2.0, len(names)), strict=True))
+        c["CD"] = rng.uniform(0.01, 0.1)
+        m, V, rho = rng.uniform(500, 3e5), rng.uniform(30, 250), rng.uniform(0.3, 1.2)
+        d = dv.from_coefficients(c, rho=rho, V=V, S=S, b=B, cbar=C, m=m, g=9.81, gamma0=0.0)
+        CL = m * 9.81 / (0.5 * rho * V**2 * S)
+        back = dv.to_coefficients(d, rho=rho, V=V, S=S, b=B, cbar=C, CL=CL, CD=c["CD"])
+        for k in names:
+            assert back[k] == pytest.approx(c[k], rel=1e-12, abs=1e-12), k
+
+
+def test_body_axis_wdot_derivatives_rotate_to_pure_alpha_dot_ones():
+    """derivatives.with_alphadot_udot: the CR-2144 747's body-axis Z_wdot, M_wdot (alpha0 = 4.6 deg) with their
+    implied u-dot terms (-tan(alpha0) times them) rotate into stability axes with no u-dot terms left (to
+    1e-15 of the w-dot ones), so the body-axis file is the same airplane as its stability-axis form."""
+    ac = load_aircraft("aircraft/747-cr2144.yaml")
+    d, _ = dimensional_derivatives(ac)
+    assert d["M_udot"] == pytest.approx(-math.tan(ac.flight.alpha0) * d["M_wdot"])
+    ds = linear.rotate_derivatives(d, ac.flight.alpha0)
+    for F in "XZM":
+        assert abs(ds[f"{F}_udot"]) < 1e-15 * max(abs(d["Z_wdot"]), abs(d["M_wdot"])), F
+    assert dv.with_alphadot_udot(d, 0.0) == d  # stability axes: nothing added
+
+
+def test_a_batch_of_coefficient_sets_integrates_as_its_members():
+    """The Monte Carlo form (one coefficient set per aircraft) gives exactly the one-at-a-time runs."""
+    P = small()
+    x0, _ = dy.reference_state(P)
+    x0[2] += 1.0
+    scatter = np.random.default_rng(2).normal(1.0, 0.1, (3, P.coefficients.size))
+    batch = P._replace(coefficients=P.coefficients * scatter)
+    together = dy.integrate(batch, np.repeat(x0[None], 3, 0), 0.01, 300, every=50)
+    for i in range(3):
+        alone = dy.integrate(P._replace(coefficients=batch.coefficients[i]), x0, 0.01, 300, every=50)
+        assert np.array_equal(together[:, i], alone)
+
+
+def test_trim_finds_angle_of_attack_elevator_and_thrust():
+    """With a reference lift coefficient 2 % short of the weight, the Newton trim (core.simulate.trim_level)
+    raises the angle of attack and deflects the elevator as the linear trim equations predict (Kroo Sec. 3.5:
+    CL_alpha da + CL_de de = 0.02 CL, Cm_alpha da + Cm_de de = 0), to 2 % (the neglected terms are of second
+    order: da ~ 0.002 rad); the residual u', w', q' is below 1e-10 g; thrust rises by about the induced drag
+    change CD_alpha da q S. At the file's own condition it is the reference state."""
+    from stabcli.core import simulate as sim
+
+    CL_de, Cm_de = 0.4, -1.5
+    base = small(CL_de=CL_de, Cm_de=Cm_de)
+    CL = base.coefficients[0]
+    P = small(CL=0.98 * CL, CL_de=CL_de, Cm_de=Cm_de)
+    x, de, T, res = sim.trim_level(P)
+    da_exp, de_exp = np.linalg.solve([[COEFFS["CL_alpha"], CL_de], [COEFFS["Cm_alpha"], Cm_de]], [0.02 * CL, 0.0])
+    assert math.atan2(x[2], x[0]) == pytest.approx(da_exp, rel=0.02)
+    assert de == pytest.approx(de_exp, rel=0.02)
+    assert np.max(np.abs(res)) < 1e-10 * P.g
+    qS = 0.5 * RHO * SMALL["V"] ** 2 * S
+    assert T - P.thrust == pytest.approx(COEFFS["CD_alpha"] * da_exp * qS, rel=0.1)
+    x, de, T, res = sim.trim_level(base)
+    assert de == 0.0 and T == base.thrust and np.array_equal(x, dy.reference_state(base)[0])
