@@ -1,7 +1,8 @@
-"""Simulation speed: a 600 s 747 response in simulated seconds per wall second, at a fixed 100 Hz RK4 step and
-with an adaptive integrator (scipy's RK45), beside JSBSim's own B747 at its 120 Hz (optional `jsbsim`; skipped
-with a message if missing), and a batched Monte Carlo (N aircraft with scattered derivatives in one vectorised
-integration) in aircraft-seconds per wall second.
+"""Simulation speed: a 600 s 747 response in simulated seconds per wall second, at fixed 100 Hz and 120 Hz RK4
+steps and with an adaptive integrator (scipy's RK45 on the compiled right-hand side), beside JSBSim's own B747
+at its 120 Hz (optional `jsbsim`; skipped with a message if missing), and a batched Monte Carlo (N aircraft
+with scattered coefficients in one compiled integration) in aircraft-seconds per wall second. Each timing is
+the best of three runs after a first one that loads (or compiles) the numba kernels.
 
 Goals (issue 4): at least JSBSim's rate at a matched fixed step; the batched mode at 10k aircraft-seconds per
 wall second.
@@ -40,17 +41,28 @@ def main():
     def f(t, x):
         return dynamics.derivatives(t, x, params)
 
-    dt = 0.01
-    t = time.perf_counter()
-    dynamics.rk4(f, x0, dt, round(args.duration / dt), every=10)
-    fixed = args.duration / (time.perf_counter() - t)
-    print(f"stabcli, fixed step 100 Hz (RK4)       {fixed:8.1f} simulated s per wall s")
+    def best(fn, repeat=3):
+        fn()  # load or compile the kernels
+        times = []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t)
+        return min(times)
+
+    rates = {}
+    for hz in (100, 120):
+        dt = 1 / hz
+        rates[hz] = args.duration / best(
+            lambda dt=dt: dynamics.integrate(params, x0, dt, round(args.duration / dt))
+        )
+        print(f"stabcli, fixed step {hz} Hz (RK4)       {rates[hz]:10,.0f} simulated s per wall s")
     from scipy.integrate import solve_ivp
 
     t = time.perf_counter()
     sol = solve_ivp(f, (0, args.duration), x0, method="RK45", rtol=1e-6, atol=1e-8)
     adaptive = args.duration / (time.perf_counter() - t)
-    print(f"stabcli, adaptive RK45 (rtol 1e-6)      {adaptive:8.1f} simulated s per wall s ({sol.t.size} steps)")
+    print(f"stabcli, adaptive RK45 (rtol 1e-6)      {adaptive:10,.0f} simulated s per wall s ({sol.t.size} steps)")
     try:
         import jsbsim
     except ImportError:
@@ -72,15 +84,15 @@ def main():
         while fdm.get_sim_time() < args.duration:
             fdm.run()
         jsb = args.duration / (time.perf_counter() - t)
-        print(f"JSBSim B747, fixed step 120 Hz           {jsb:8.1f} simulated s per wall s")
-        print(f"  ratio {fixed / jsb:.2f} (goal >= 1)")
-    n, seconds = args.batch, 10.0
+        print(f"JSBSim B747, fixed step 120 Hz           {jsb:10,.0f} simulated s per wall s")
+        print(f"  ratio at 120 Hz {rates[120] / jsb:.1f} (goal >= 1)")
+    n, seconds, dt = args.batch, 10.0, 0.01
     rng = np.random.default_rng(1)
-    batch = params._replace(Dv=params.Dv[None] * rng.normal(1.0, 0.1, (n, 6, 6)))  # 10 % derivative scatter
+    scatter = rng.normal(1.0, 0.1, (n, params.coefficients.size))  # 10 % coefficient scatter
+    batch = params._replace(coefficients=params.coefficients[None] * scatter)
     x = np.repeat(x0[None], n, axis=0)
-    t = time.perf_counter()
-    dynamics.rk4(lambda t_, y: dynamics.derivatives(t_, y, batch), x, dt, round(seconds / dt), every=100)
-    rate = n * seconds / (time.perf_counter() - t)
+    wall = best(lambda: dynamics.integrate(batch, x, dt, round(seconds / dt), every=100), repeat=1)
+    rate = n * seconds / wall
     print(f"batched Monte Carlo, {n} aircraft, 100 Hz  {rate:10,.0f} aircraft-seconds per wall s (goal 10,000)")
 
 

@@ -699,7 +699,7 @@ class SimResult(NamedTuple):
     file: str
     name: str
     columns: dict  # SIM_COLUMNS -> (k,) arrays, SI and radians
-    trim: dict  # alpha [rad], deflection [rad] or None, thrust [N], residual (u', w', q')
+    trim: dict  # alpha [rad], elevator [rad] or None, thrust [N], CL, CD (reference), residual (u', w', q')
     attitude: str
     dt: float  # integration step [s]
 
@@ -731,6 +731,7 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
         x0, de0, thrust, residual = sim.trim_level(params, pitch_control="Cm_de" in controls)
     except sim.NoConvergence as exc:
         raise AnalysisError(f"{ac.file}: no trim of the nonlinear model: {exc}; residual {exc.residual}") from None
+    alpha_trim = math.atan2(x0[2], x0[0])
     x0 = _perturbed(x0, perturb or {}, params)
     column = {c: k for k, c in enumerate(sim.CONTROLS)}
 
@@ -754,8 +755,9 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
     cols = dict(zip(SIM_COLUMNS[1:10], X[:, :9].T, strict=True))
     cols.update(t=times, x=X[:, 9], y=X[:, 10], h=(f.altitude or 0.0) - X[:, 11], V=V,
                 alpha=np.arctan2(w, u) + (f.alpha0 - alpha_x), beta=np.arcsin(np.clip(v / V, -1, 1)))  # fmt: skip
-    trim = {"alpha": float(np.arctan2(x0[2], x0[0]) + f.alpha0 - alpha_x) if not perturb else None,
-            "elevator": float(de0) if "Cm_de" in controls else None, "thrust": float(thrust),
+    CL, CD = (float(params.coefficients[dynamics.COEFFICIENTS.index(k)]) for k in ("CL", "CD"))
+    trim = {"alpha": float(alpha_trim + f.alpha0 - alpha_x), "thrust": float(thrust), "CL": CL, "CD": CD,
+            "elevator": float(de0) if "Cm_de" in controls else None,
             "residual": [float(x) for x in residual]}  # fmt: skip
     return SimResult(ac.file, ac.name, {k: cols[k] for k in SIM_COLUMNS}, trim, attitude, dt)
 

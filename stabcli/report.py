@@ -856,10 +856,13 @@ def simulation_dict(r) -> dict:
 
 def simulation_sections(r) -> list:
     c = r.columns
-    trim = [("thrust change to trim", r.trim["thrust"], "N"),
-            ("trim residual max |u', w', q'|", max(abs(x) for x in r.trim["residual"]), "SI")]  # fmt: skip
+    trim = [("thrust", r.trim["thrust"], "N"),
+            ("lift and drag coefficients CL, CD", f"{num(r.trim['CL'])}, {num(r.trim['CD'])}", ""),
+            ("residual max |u', w', q'|", max(abs(x) for x in r.trim["residual"]), "SI")]  # fmt: skip
+    if r.trim["alpha"] is not None:
+        trim.insert(0, ("angle of attack", math.degrees(r.trim["alpha"]), "deg"))
     if r.trim["elevator"] is not None:
-        trim.insert(0, ("trim elevator", math.degrees(r.trim["elevator"]), "deg"))
+        trim.insert(0, ("elevator (from the reference deflection)", math.degrees(r.trim["elevator"]), "deg"))
     rows = []
     d = 180 / math.pi
     for key, unit, k in (("V", "m/s", 1.0), ("alpha", "deg", d), ("beta", "deg", d), ("p", "deg/s", d),

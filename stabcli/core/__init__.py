@@ -1,1 +1,1 @@
-"""Numerics only: SI units and radians in and out; imports nothing above numpy/scipy."""
+"""Numerics only: SI units and radians in and out; imports nothing above numpy, scipy and numba."""

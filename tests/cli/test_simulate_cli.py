@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
+from pathlib import Path
 
 import pytest
 from conftest import run
@@ -79,3 +81,29 @@ def test_a_long_run_in_segments_equals_one_run():
     t1, a = sim.run(params, x0, 0.01, 7.3, every=10)
     t2, b = sim.run(params, x0, 0.01, 7.3, every=10, on_progress=seen.append)
     assert np.array_equal(t1, t2) and np.allclose(a, b, rtol=0, atol=1e-12) and seen[-1] == 1.0
+
+
+def test_the_nonlinear_model_needs_the_inertias(tmp_path):
+    """Concise derivatives load without `inertia:` (the linear modes do not need it), but the rigid-body
+    rotation does: a clear refusal, not unit inertias."""
+    text = Path("aircraft/747-cr2144.yaml").read_text(encoding="utf-8")
+    start, end = text.index("  inertia:\n"), text.index("flight:")
+    bare = tmp_path / "no-inertia.yaml"
+    bare.write_text(text[:start] + "\n" + text[end:], encoding="utf-8")
+    assert run("modes", str(bare)).exit_code == 0
+    r = run("simulate", str(bare), "--duration", "1")
+    assert r.exit_code == 3 and "needs `mass: inertia:`" in r.stderr and r.stdout == ""
+
+
+def test_trim_is_reported_with_the_model_s_lift_and_drag():
+    """The JSON trim: the reference lift coefficient holds the weight, W / (q S) with NASA CR-2144's flight
+    condition 9 (636,636 lbf, S = 5500 ft^2, dynamic pressure 177 psf; shared/reference/boeing-747.md, B):
+    0.654. Asserted to 1 %: stabcli's q comes from the 1976 standard atmosphere at 40,000 ft and 774 ft/s,
+    175.9 psf, 0.6 % below the printed three figures. CD is -X_u V / (2 q S) from the stability-axis X_u (the
+    documented default), positive and well below CL; the elevator trim is 0 at the file's condition and the
+    residual is round-off."""
+    r = run("simulate", "aircraft/747-cr2144.yaml", "--duration", "0.1", "-f", "json")
+    trim = json.loads(r.stdout)["trim"]
+    assert trim["CL"] == pytest.approx(636636 / (177 * 5500), rel=0.01)
+    assert 0.0 < trim["CD"] < trim["CL"] / 5 and trim["elevator"] == 0.0
+    assert trim["alpha"] == pytest.approx(math.radians(4.6)) and max(map(abs, trim["residual"])) < 1e-9
