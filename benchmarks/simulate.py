@@ -1,5 +1,5 @@
 """Simulation speed: a 600 s 747 response in simulated seconds per wall second, at fixed 100 Hz and 120 Hz RK4
-steps and with an adaptive integrator (scipy's RK45 on the compiled right-hand side), beside JSBSim's own B747
+steps and with an adaptive integrator (scipy's RK45 on the Python right-hand side), beside JSBSim's own B747
 at its 120 Hz (optional `jsbsim`; skipped with a message if missing), and a batched Monte Carlo (N aircraft
 with scattered coefficients in one compiled integration) in aircraft-seconds per wall second. Each timing is
 the best of three runs after a first one that loads (or compiles) the numba kernels.

@@ -58,8 +58,10 @@ linearising this model about ``reference_state`` gives ``linear.longitudinal_mat
 ``linear.lateral_matrix`` exactly (``linearize.py``; tests/core/test_dynamics.py). Cross-coupling
 derivatives (X_v, L_u, ...) have no term here, as they have none in those matrices.
 
-The kernels are compiled with numba (``_rhs``, ``_integrate``); the whole fixed-step integration runs in
-compiled code, one aircraft after another (a batch is a Monte Carlo over coefficient sets).
+One scalar right-hand side (``_rhs``) serves both uses: ``derivatives`` runs it as Python (a few evaluations:
+trim, linearisation; no numba import, so `stabcli linearize` starts fast), and ``integrate`` runs the whole
+fixed-step RK4 integration compiled with numba, one aircraft after another (a batch is a Monte Carlo over
+coefficient sets).
 """
 
 from __future__ import annotations
@@ -67,7 +69,6 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-import numba
 import numpy as np
 
 from .linear import assemble
@@ -216,9 +217,8 @@ def dcm_quaternion(quat) -> np.ndarray:
     return assemble(rows)
 
 
-# --- compiled kernels -------------------------------------------------------------------------------------
-@numba.njit(cache=True, fastmath=False)
-def _rhs(x, uc, K, P, quat, min_cos, dx):  # pragma: no cover - compiled; tested through ``derivatives``
+# --- kernels: plain Python, compiled with numba for ``integrate`` ------------------------------------------
+def _rhs(x, uc, K, P, quat, min_cos, dx):
     """dx/dt of one state x into dx (the module docstring's equations); returns False where the Euler-angle
     kinematics are singular (|cos(theta)| < min_cos: dx is then not filled)."""
     u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
@@ -302,18 +302,7 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):  # pragma: no cover - compiled; tested
     return True
 
 
-@numba.njit(cache=True)
-def _rhs_batch(X, U, K, P, quat, min_cos, out):  # pragma: no cover - compiled
-    """_rhs for each row of X (N, n); U and K have N rows or one. Returns the first singular row or -1."""
-    for i in range(X.shape[0]):
-        ok = _rhs(X[i], U[i if U.shape[0] > 1 else 0], K[i if K.shape[0] > 1 else 0], P, quat, min_cos, out[i])
-        if not ok:
-            return i
-    return -1
-
-
-@numba.njit(cache=True)
-def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped):  # pragma: no cover - compiled
+def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped):
     """Classical RK4 from each row of X0 (N, n) for ``steps`` steps of dt [s]; U (2 steps + 1, 4) are the
     controls at the half steps. out (steps // every + 1, N, n) receives every ``every``-th state, last (N, n)
     the final one; stopped[i] the step at which aircraft i met the Euler singularity (-1 if none; its later
@@ -327,16 +316,16 @@ def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped)
         out[0, i] = x
         stopped[i] = -1
         for s in range(steps):
-            ok = _rhs(x, U[2 * s], Ki, P, quat, min_cos, k1)
+            ok = _rhs_compiled(x, U[2 * s], Ki, P, quat, min_cos, k1)
             for j in range(n):
                 y[j] = x[j] + 0.5 * dt * k1[j]
-            ok = ok and _rhs(y, U[2 * s + 1], Ki, P, quat, min_cos, k2)
+            ok = ok and _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k2)
             for j in range(n):
                 y[j] = x[j] + 0.5 * dt * k2[j]
-            ok = ok and _rhs(y, U[2 * s + 1], Ki, P, quat, min_cos, k3)
+            ok = ok and _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k3)
             for j in range(n):
                 y[j] = x[j] + dt * k3[j]
-            ok = ok and _rhs(y, U[2 * s + 2], Ki, P, quat, min_cos, k4)
+            ok = ok and _rhs_compiled(y, U[2 * s + 2], Ki, P, quat, min_cos, k4)
             if not ok:
                 stopped[i] = s
                 out[(s + every) // every :, i] = np.nan
@@ -346,6 +335,22 @@ def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped)
             if (s + 1) % every == 0:
                 out[(s + 1) // every, i] = x
         last[i] = x
+
+
+_rhs_compiled = _integrate_compiled = None  # numba dispatchers, made by ``_compiled``
+
+
+def _compiled():
+    """``_integrate`` compiled with numba, imported here on first use (~0.25 s). The first compilation takes a
+    few seconds and is cached on disk (numba's ``cache=True``, in __pycache__); later runs load it in ~0.4 s.
+    ``_integrate`` calls ``_rhs_compiled``, which numba resolves when it compiles it."""
+    global _rhs_compiled, _integrate_compiled
+    if _integrate_compiled is None:
+        import numba
+
+        _rhs_compiled = numba.njit(cache=True)(_rhs)
+        _integrate_compiled = numba.njit(cache=True)(_integrate)
+    return _integrate_compiled
 
 
 # --- equations of motion ----------------------------------------------------------------------------------
@@ -382,9 +387,10 @@ def derivatives(t, x, params: Params, controls=None) -> np.ndarray:
     """
     x, X, U, K = _prepare(x, params, controls)
     out = np.empty_like(X)
-    bad = _rhs_batch(X, U, K, params.packed, params.attitude == "quaternion", params.min_cos_theta, out)
-    if bad >= 0:
-        raise _singular(params, X[bad, 7])
+    quat, P = params.attitude == "quaternion", params.packed
+    for i in range(X.shape[0]):
+        if not _rhs(X[i], U[i % U.shape[0]], K[i % K.shape[0]], P, quat, params.min_cos_theta, out[i]):
+            raise _singular(params, X[i, 7])
     return out.reshape(x.shape)
 
 
@@ -401,7 +407,7 @@ def integrate(params: Params, x0, dt: float, steps: int, controls=None, every: i
     out, last = np.empty((steps // every + 1, *X0.shape)), np.empty_like(X0)
     stopped = np.empty(X0.shape[0], dtype=np.int64)
     quat = params.attitude == "quaternion"
-    _integrate(X0, U, K, params.packed, quat, params.min_cos_theta, float(dt), int(steps), int(every), out, last,
+    _compiled()(X0, U, K, params.packed, quat, params.min_cos_theta, float(dt), int(steps), int(every), out, last,
                stopped)  # fmt: skip
     if np.any(stopped >= 0):
         raise _singular(params, last[int(np.argmax(stopped >= 0)), 7])

@@ -403,3 +403,21 @@ def test_trim_finds_angle_of_attack_elevator_and_thrust():
     assert T - P.thrust == pytest.approx(COEFFS["CD_alpha"] * da_exp * qS, rel=0.1)
     x, de, T, res = sim.trim_level(base)
     assert de == 0.0 and T == base.thrust and np.array_equal(x, dy.reference_state(base)[0])
+
+
+def test_the_compiled_integrator_runs_the_same_model_as_derivatives(case):
+    """integrate (numba) and derivatives (the same kernel as Python) are one model: five RK4 steps written out
+    here with derivatives equal the compiled ones to round-off (1e-12 of each state's size)."""
+    for params in (case["euler_params"], case["quat_params"]):
+        x = perturbed(case["euler_params"], math.radians(2.0), math.radians(5.0))
+        if params.attitude == "quaternion":
+            x = to_quaternion_state(x)
+        compiled = dy.integrate(params, x, 0.05, 5)[-1]
+        f = lambda y, params=params: dy.derivatives(0.0, y, params)  # noqa: E731
+        for _ in range(5):
+            k1 = f(x)
+            k2 = f(x + 0.025 * k1)
+            k3 = f(x + 0.025 * k2)
+            k4 = f(x + 0.05 * k3)
+            x = x + 0.05 / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        assert np.allclose(compiled, x, rtol=1e-12, atol=1e-12)
