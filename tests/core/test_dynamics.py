@@ -421,3 +421,23 @@ def test_the_compiled_integrator_runs_the_same_model_as_derivatives(case):
             k4 = f(x + 0.05 * k3)
             x = x + 0.05 / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         assert np.allclose(compiled, x, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("slow", [0.01, 0.15])
+def test_a_drag_free_glider_keeps_its_energy_through_a_large_phugoid(slow):
+    """Lanchester's phugoid (Kroo Sec. 3.6.2) from first principles: without drag and thrust only gravity does
+    work, since lift is normal to the velocity (V . omega x V = 0 as well), so V^2/2 + g h is constant however
+    large the motion. The 747's model with every drag coefficient zeroed and no thrust, started 1 % and 15 %
+    slow (a 15 % speed swing is far outside the linear range), 600 s at 100 Hz: the energy holds to 3e-14
+    (measured; the RK4 truncation of this smooth motion is below round-off); asserted 1e-11."""
+    p = nonlinear_params(load_aircraft("aircraft/747.yaml"))
+    K = p.coefficients.copy()
+    K[[i for i, k in enumerate(dy.COEFFICIENTS) if k.startswith("CD")]] = 0.0
+    glider = p._replace(coefficients=K, thrust=0.0)
+    x0, _ = dy.reference_state(glider)
+    x0[:3] *= 1 - slow
+    X = dy.integrate(glider, x0, 0.01, 60000, every=10)
+    V = np.linalg.norm(X[:, :3], axis=1)
+    E = V**2 / 2 - glider.g * X[:, 11]  # z_e is down
+    assert V.max() - V.min() > slow * p.V  # it did swing
+    assert np.max(np.abs(E - E[0])) / E[0] < 1e-11
