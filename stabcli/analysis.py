@@ -745,7 +745,7 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
     every = max(1, round(1.0 / (rate * dt)))
     try:
         times, X = sim.run(params, x0, dt, duration, controls_at, every, progress)
-    except ValueError as exc:  # the Euler-angle singularity
+    except ValueError as exc:  # the Euler-angle singularity, or no airspeed left
         raise AnalysisError(f"{ac.file}: {exc}") from None
     if attitude == "quaternion":
         angles = dynamics.quaternion_to_euler(X[:, 6:10])

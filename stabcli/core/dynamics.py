@@ -30,7 +30,9 @@ with q0 the scalar part (keep k dt < 1); nothing is renormalised between steps. 
 DCM (Sec. 3.1.3) lost its layout; the matrix used here is the standard one (``dcm_quaternion``), checked
 against the Euler-angle DCM in the tests.
 
-Aerodynamic model (Kroo Sec. 3.4.3-3.4.4; Stevens & Lewis Sec. 2.3 for the axes). From the state::
+Aerodynamic model: Kroo Sec. 3.3.1 (forces and moments as coefficients on rho Vt^2 S / 2, with
+Vt^2 = U^2 + V^2 + W^2 and tan(alpha) = W/U) built up as in Sec. 3.4.3 (reference values plus stability
+derivatives times the perturbations); lift and drag in stability axes as in Stevens & Lewis. From the state::
 
     V = |(u, v, w)|,  alpha = atan2(w, u),  beta = asin(v / V),  q_bar = rho V^2 / 2
     p_s, r_s = p cos(alpha) + r sin(alpha), -p sin(alpha) + r cos(alpha)      (stability-axis rates)
@@ -83,6 +85,7 @@ COEFFICIENTS = (
     "CY_beta", "Cl_beta", "Cn_beta", "CY_p", "Cl_p", "Cn_p", "CY_r", "Cl_r", "Cn_r",
     "CL_de", "CD_de", "Cm_de", "CY_dr", "Cl_da", "Cn_da", "Cl_dr", "Cn_dr",
 )  # fmt: skip
+_SINGULAR, _NO_AIRSPEED = 1, 2  # the codes ``_rhs`` returns where it cannot give dx/dt
 # positions in the packed parameter vector (``Params.packed``)
 _M, _G, _RHO, _S, _B, _C, _V0, _AX, _KQ, _TX, _TZ, _I, _IINV = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 20
 
@@ -219,8 +222,9 @@ def dcm_quaternion(quat) -> np.ndarray:
 
 # --- kernels: plain Python, compiled with numba for ``integrate`` ------------------------------------------
 def _rhs(x, uc, K, P, quat, min_cos, dx):
-    """dx/dt of one state x into dx (the module docstring's equations); returns False where the Euler-angle
-    kinematics are singular (|cos(theta)| < min_cos: dx is then not filled)."""
+    """dx/dt of one state x into dx (the module docstring's equations). Returns 0, or where dx is not filled:
+    _SINGULAR where the Euler-angle kinematics are (|cos(theta)| < min_cos), _NO_AIRSPEED where the speed is
+    below 1e-6 V0 (angles of attack and sideslip, and the coefficients' rates, are undefined)."""
     u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     m, g = P[_M], P[_G]
     # attitude: gravity direction (gx, gy, gz) in body axes, the DCM rows for the position rates
@@ -239,7 +243,7 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):
     else:
         ct = math.cos(x[7])
         if abs(ct) < min_cos:
-            return False
+            return _SINGULAR
         sf, cf, st = math.sin(x[6]), math.cos(x[6]), math.sin(x[7])
         sp, cp = math.sin(x[8]), math.cos(x[8])
         gx, gy, gz = -st, sf * ct, cf * ct
@@ -254,6 +258,8 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):
     # air data and the coefficients (module docstring)
     uw2 = u * u + w * w
     V = math.sqrt(uw2 + v * v)
+    if V < 1e-6 * P[_V0] or uw2 == 0.0:
+        return _NO_AIRSPEED
     a = math.atan2(w, u)
     ca, sa = math.cos(a), math.sin(a)
     beta = math.asin(v / V)
@@ -299,35 +305,38 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):
     dx[pos] = b00 * u + b10 * v + b20 * w
     dx[pos + 1] = b01 * u + b11 * v + b21 * w
     dx[pos + 2] = gx * u + gy * v + gz * w
-    return True
+    return 0
 
 
-def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped):
+def _integrate(X0, U, K, P, quat, min_cos, dt, steps, every, out, last, stopped, status):
     """Classical RK4 from each row of X0 (N, n) for ``steps`` steps of dt [s]; U (2 steps + 1, 4) are the
     controls at the half steps. out (steps // every + 1, N, n) receives every ``every``-th state, last (N, n)
-    the final one; stopped[i] the step at which aircraft i met the Euler singularity (-1 if none; its later
-    states in out are NaN, last is where it stopped)."""
+    the final one; stopped[i] the step at which aircraft i stopped (-1 if none; its later states in out are
+    NaN, last is where it stopped) and status[i] the _rhs code that stopped it."""
     n = X0.shape[1]
     x, y = np.empty(n), np.empty(n)
     k1, k2, k3, k4 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     for i in range(X0.shape[0]):
-        Ki = K[i if K.shape[0] > 1 else 0]
+        Ki = K[i % K.shape[0]]
         x[:] = X0[i]
         out[0, i] = x
-        stopped[i] = -1
+        stopped[i], status[i] = -1, 0
         for s in range(steps):
-            ok = _rhs_compiled(x, U[2 * s], Ki, P, quat, min_cos, k1)
+            code = _rhs_compiled(x, U[2 * s], Ki, P, quat, min_cos, k1)
             for j in range(n):
                 y[j] = x[j] + 0.5 * dt * k1[j]
-            ok = ok and _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k2)
+            if code == 0:
+                code = _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k2)
             for j in range(n):
                 y[j] = x[j] + 0.5 * dt * k2[j]
-            ok = ok and _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k3)
+            if code == 0:
+                code = _rhs_compiled(y, U[2 * s + 1], Ki, P, quat, min_cos, k3)
             for j in range(n):
                 y[j] = x[j] + dt * k3[j]
-            ok = ok and _rhs_compiled(y, U[2 * s + 2], Ki, P, quat, min_cos, k4)
-            if not ok:
-                stopped[i] = s
+            if code == 0:
+                code = _rhs_compiled(y, U[2 * s + 2], Ki, P, quat, min_cos, k4)
+            if code != 0:
+                stopped[i], status[i] = s, code
                 out[(s + every) // every :, i] = np.nan
                 break
             for j in range(n):
@@ -358,10 +367,17 @@ def states(params: Params) -> tuple[str, ...]:
     return STATES_EULER if params.attitude == "euler" else STATES_QUATERNION
 
 
-def _singular(params: Params, theta) -> ValueError:
+def _failure(params: Params, code: int, x) -> ValueError:
+    """The error of _rhs's code at state x."""
+    if code == _SINGULAR:
+        return ValueError(
+            f"Euler-angle kinematics are singular near theta = +/-90 deg: theta = {math.degrees(x[7]):.4g} deg, "
+            f"|cos(theta)| below {params.min_cos_theta:g}; integrate with attitude='quaternion'"
+        )
+    speed = math.sqrt(x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
     return ValueError(
-        f"Euler-angle kinematics are singular near theta = +/-90 deg: theta = {math.degrees(theta):.4g} deg, "
-        f"|cos(theta)| below {params.min_cos_theta:g}; integrate with attitude='quaternion'"
+        f"the airspeed fell to {speed:.3g} m/s: angle of attack and sideslip, and the aerodynamic model, are "
+        "undefined without it (a tail slide, or a speed perturbation as large as the speed)"
     )
 
 
@@ -389,8 +405,9 @@ def derivatives(t, x, params: Params, controls=None) -> np.ndarray:
     out = np.empty_like(X)
     quat, P = params.attitude == "quaternion", params.packed
     for i in range(X.shape[0]):
-        if not _rhs(X[i], U[i % U.shape[0]], K[i % K.shape[0]], P, quat, params.min_cos_theta, out[i]):
-            raise _singular(params, X[i, 7])
+        code = _rhs(X[i], U[i % U.shape[0]], K[i % K.shape[0]], P, quat, params.min_cos_theta, out[i])
+        if code:
+            raise _failure(params, code, X[i])
     return out.reshape(x.shape)
 
 
@@ -398,19 +415,21 @@ def integrate(params: Params, x0, dt: float, steps: int, controls=None, every: i
     """Classical fixed-step 4th-order Runge-Kutta from x0 ((n,) or a batch (N, n)) for ``steps`` steps of dt [s],
     compiled. ``controls``: (4,) held, or (2 steps + 1, 4) at t0, t0 + dt/2, t0 + dt, ... (the times RK4
     samples); default the reference. Returns the trajectory every ``every`` steps, shape
-    (steps // every + 1, *x0.shape), the initial state first. Raises ValueError at the Euler singularity."""
+    (steps // every + 1, *x0.shape), the initial state first. Raises ValueError at the Euler singularity or
+    where the airspeed vanishes."""
     x0, X0, U, K = _prepare(x0, params, controls)
     if U.shape[0] == 1:
         U = np.repeat(U, 2 * steps + 1, axis=0)
     if U.shape != (2 * steps + 1, 4):
         raise ValueError(f"controls need shape (4,) or ({2 * steps + 1}, 4), got {U.shape}")
     out, last = np.empty((steps // every + 1, *X0.shape)), np.empty_like(X0)
-    stopped = np.empty(X0.shape[0], dtype=np.int64)
+    stopped, status = np.empty(X0.shape[0], dtype=np.int64), np.empty(X0.shape[0], dtype=np.int64)
     quat = params.attitude == "quaternion"
     _compiled()(X0, U, K, params.packed, quat, params.min_cos_theta, float(dt), int(steps), int(every), out, last,
-               stopped)  # fmt: skip
+               stopped, status)  # fmt: skip
     if np.any(stopped >= 0):
-        raise _singular(params, last[int(np.argmax(stopped >= 0)), 7])
+        i = int(np.argmax(stopped >= 0))
+        raise _failure(params, int(status[i]), last[i])
     return out.reshape(out.shape[0], *x0.shape)
 
 

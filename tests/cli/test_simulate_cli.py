@@ -107,3 +107,9 @@ def test_trim_is_reported_with_the_model_s_lift_and_drag():
     assert trim["CL"] == pytest.approx(636636 / (177 * 5500), rel=0.01)
     assert 0.0 < trim["CD"] < trim["CL"] / 5 and trim["elevator"] == 0.0
     assert trim["alpha"] == pytest.approx(math.radians(4.6)) and max(map(abs, trim["residual"])) < 1e-9
+
+
+def test_no_airspeed_is_a_clear_error_not_a_traceback():
+    """A speed perturbation that cancels the speed leaves no angle of attack to evaluate the model at."""
+    r = run("simulate", "aircraft/747.yaml", "--perturb", "V=-235.9m/s", "--duration", "1")
+    assert r.exit_code == 3 and "airspeed fell to 0 m/s" in r.stderr and r.stdout == ""

@@ -270,9 +270,9 @@ def state_at(params, V, alpha, beta=0.0, p=0.0, q=0.0, r=0.0):
 
 @pytest.mark.parametrize("alpha_x", [0.0, math.radians(6.0)])
 def test_lift_and_drag_are_normal_to_and_along_the_velocity_on_q_S(alpha_x):
-    """Kroo Sec. 3.4.4 / Stevens & Lewis Sec. 2.3, from first principles: at 1.3 V0 and 8 deg above the reference
-    angle of attack (no rates, no q terms; alpha-dot ones set to 0, as they act through the accelerations, see
-    the next tests), the aerodynamic force (m V' - weight - thrust)
+    """Kroo Sec. 3.3.1 (L = rho Vt^2 S CL / 2 normal to the airspeed, D along it), from first principles: at
+    1.3 V0 and 8 deg above the reference angle of attack (no rates, no q terms; alpha-dot ones set to 0, as
+    they act through the accelerations, see the next tests), the aerodynamic force (m V' - weight - thrust)
     projected on the velocity is -q S CD and normal to it (upwards in the plane of symmetry) q S CL, with
     q = rho V^2 / 2 at the new speed and the coefficients CL0 + CL_alpha da + CL_u dV/V0 (likewise CD); the
     pitching moment q S c Cm. Exact up to round-off (asserted 1e-10 relative)."""
