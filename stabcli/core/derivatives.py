@@ -91,8 +91,9 @@ def with_alphadot_udot(d: dict, alpha_x: float) -> dict:
     body axes (U0, W0) = V (cos alpha_x, sin alpha_x) the given Z_wdot = Z_alphadot U0 / V^2 comes with
     Z_udot = -Z_alphadot W0 / V^2 = -tan(alpha_x) Z_wdot (the same for X and M). Rotated into stability axes
     these u-dot terms cancel exactly (``linear.rotate_derivatives``), so body- and stability-axis forms of one
-    airplane agree, and the nonlinear model (alpha-dot coefficients, core.dynamics) linearises to them. Sources
-    that drop the u-dot terms when transforming to body axes (NASA CR-2144) move their roots by up to 0.2 %.
+    airplane agree, and the nonlinear model (alpha-dot coefficients, core.dynamics) linearises to them. For the
+    body-axis files in aircraft/ the added terms move the roots by 0.09 % at most for the CR-2144 747 and by
+    0.2 % at most (phugoid) for the A-7A and NT-33A, within their published roots' tolerances.
     """
     out = dict(d)
     t = math.tan(alpha_x)
