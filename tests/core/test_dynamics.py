@@ -441,3 +441,27 @@ def test_a_drag_free_glider_keeps_its_energy_through_a_large_phugoid(slow):
     E = V**2 / 2 - glider.g * X[:, 11]  # z_e is down
     assert V.max() - V.min() > slow * p.V  # it did swing
     assert np.max(np.abs(E - E[0])) / E[0] < 1e-11
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_a_thrust_step_ends_in_a_steady_climb_at_the_same_speed_and_angle_of_attack(name):
+    """Etkin & Reid (1996) Sec. 7.7, response of their jet transport (the 747) to a throttle step of 0.05 W with
+    the thrust line through the c.g. and thrust independent of speed (Fig. 7.21): "The speed begins to
+    increase immediately ... The new steady state is a climb with du = dalpha = 0", at gamma_ss = dT/W in
+    their linear theory. Here the nonlinear model, 5000 s (the phugoid's time to half is ~200 s): at once
+    V' = dT/m = 0.05 g (exact, asserted 1e-12); at the end the speed and angle of attack are back (measured
+    dV/V0 = -4.3e-4 after a 2.8 % swing, dalpha = -4.4e-5 rad; asserted 2e-3 and 5e-4 rad) and the climb angle
+    is dT/W to 0.24 % (asserted 1 %: the departures are of second order, (dT/W)^2 = 0.25 %, as are
+    sin(gamma) vs gamma and the cos(gamma) drop in the lift needed)."""
+    p = nonlinear_params(load_aircraft(str(AIRCRAFT / name)))
+    dT = 0.05 * p.m * p.g
+    x0, _ = dy.reference_state(p)
+    step = (0.0, 0.0, 0.0, p.thrust + dT)
+    dx = dy.derivatives(0.0, x0, p, controls=step)
+    along = x0[:3] / p.V
+    assert dx[:3] @ along == pytest.approx(0.05 * p.g, rel=1e-12)
+    X = dy.integrate(p, x0, 0.02, 250_000, controls=step, every=500)
+    V, alpha = np.linalg.norm(X[:, :3], axis=1), np.arctan2(X[:, 2], X[:, 0])
+    assert np.max(np.abs(V / p.V - 1)) > 0.02  # it did swing
+    assert abs(V[-1] / p.V - 1) < 2e-3 and abs(alpha[-1] - p.alpha_x) < 5e-4
+    assert X[-1, 7] - alpha[-1] == pytest.approx(0.05, rel=0.01)  # gamma = theta - alpha, wings level
