@@ -627,34 +627,22 @@ def approximations(ac: Aircraft, result: ModesResult) -> list[Approximation]:
 # --- nonlinear model and numerical linearization --------------------------------------------------------------
 def nonlinear_params(ac: Aircraft, attitude: str = "euler"):
     """core.dynamics parameters of the file's airplane: the full rigid-body equations with the coefficient
-    aerodynamic model whose linearisation is the file's derivatives (``derivatives.to_coefficients``), SI.
-
-    Reference lift: the weight's share normal to the path. Reference drag: the file's CD (coefficient form);
-    otherwise D = -X_u V / 2, Etkin & Reid's constant-thrust, Mach-free X_u = -2 D / V (Table 4.4 with
-    CD_u = 0), or none where X_u is not negative. Without `reference:` S = b = c = 1 m (the model's forces do
-    not depend on that choice: the coefficients scale with it). The controls' derivatives come from
-    `controls:`."""
+    aerodynamic model whose linearisation is the file's derivatives (``dynamics.from_derivatives``), SI. The
+    reference drag is the file's CD in the coefficient form; the controls' derivatives come from `controls:`
+    (with `reference:` only: they are per q S, b, c)."""
     from .core import dynamics
 
     if ac.aero is None:
         raise AnalysisError(f"{ac.file}: the nonlinear model needs stability derivatives (`aero:`)")
     d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
     f, r = ac.flight, ac.reference
-    alpha_x = _alpha_x(ac)
-    S, b, c = (r.area, r.span, r.chord) if r else (1.0, 1.0, 1.0)
-    q_bar_S = f.dynamic_pressure * S
-    ds = linear.rotate_derivatives(d, alpha_x) if alpha_x else d  # stability axes
-    if ac.aero.form == "coefficients":
-        CD = ac.aero.values.get("CD", 0.0)
-    else:
-        CD = max(-ds.get("X_u", 0.0) * f.speed / 2, 0.0) / q_bar_S
-    CL = m * ac.gravity * math.cos(f.gamma0) / q_bar_S
-    coefficients = derivatives.to_coefficients(ds, rho=f.density, V=f.speed, S=S, b=b, cbar=c, CL=CL, CD=CD)
-    controls = ac.controls.derivatives if ac.controls and r else {}  # per q S (b, c): they need `reference:`
-    coefficients.update({k: v for k, v in controls.items() if k in dynamics.COEFFICIENTS})
-    return dynamics.make_params(
-        coefficients, m, Ixx, Iyy, Izz, Ixz, f.speed, rho=f.density, S=S, b=b, c=c, alpha_x=alpha_x,
-        gamma0=f.gamma0, g=ac.gravity, attitude=attitude,
+    controls = ac.controls.derivatives if ac.controls and r else {}
+    lengths = {"S": r.area, "b": r.span, "c": r.chord} if r else {}
+    return dynamics.from_derivatives(
+        d, m, Ixx, Iyy, Izz, Ixz, f.speed, rho=f.density, **lengths, alpha_x=_alpha_x(ac), gamma0=f.gamma0,
+        g=ac.gravity,
+        CD=ac.aero.values.get("CD", 0.0) if ac.aero.form == "coefficients" else None,
+        controls={k: v for k, v in controls.items() if k in dynamics.COEFFICIENTS}, attitude=attitude,
     )  # fmt: skip
 
 

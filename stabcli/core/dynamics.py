@@ -73,7 +73,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .linear import assemble
+from .derivatives import to_coefficients
+from .linear import assemble, rotate_derivatives
 
 STATES_EULER = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
 STATES_QUATERNION = ("u", "v", "w", "p", "q", "r", "q0", "q1", "q2", "q3", "x_e", "y_e", "z_e")
@@ -166,6 +167,33 @@ def make_params(
     return Params(
         float(m), float(g), inertia, K, packed, float(V), float(alpha_x), float(gamma0), float(alpha_x + gamma0),
         float(thrust), attitude, float(min_cos_theta),
+    )  # fmt: skip
+
+
+def from_derivatives(
+    d: dict, m, Ixx, Iyy, Izz, Ixz, V, *, rho, S=1.0, b=1.0, c=1.0, alpha_x=0.0, gamma0=0.0, g=9.80665,
+    CD=None, controls=None, attitude="euler",
+) -> Params:  # fmt: skip
+    """The model whose linearisation about its reference state gives the dimensional derivatives ``d`` [SI] in
+    the model's axes (x at alpha_x [rad] to the velocity; in body axes with the u-dot terms of
+    ``derivatives.with_alphadot_udot``): rotated to stability axes, turned into coefficients by
+    ``derivatives.to_coefficients``. Arguments as ``make_params``; ``controls`` adds control derivatives
+    (per rad, stability axes, on q S with this S, b, c).
+
+    Reference lift: the weight's share normal to the path, m g cos(gamma0) / (q S). Reference drag: CD if
+    given, else D = -X_u V / 2, Etkin & Reid's constant-thrust, Mach-free X_u = -2 D / V (Table 4.4 with
+    CD_u = 0), or none where the stability-axis X_u is not negative. The forces do not depend on S, b and c
+    (the coefficients scale with them), so S = b = c = 1 m serves where the file gives none.
+    """
+    ds = rotate_derivatives(d, alpha_x) if alpha_x else d
+    q_S = 0.5 * rho * V**2 * S
+    if CD is None:
+        CD = max(-ds.get("X_u", 0.0) * V / 2, 0.0) / q_S
+    CL = m * g * math.cos(gamma0) / q_S
+    coefficients = {**to_coefficients(ds, rho=rho, V=V, S=S, b=b, cbar=c, CL=CL, CD=CD), **(controls or {})}
+    return make_params(
+        coefficients, m, Ixx, Iyy, Izz, Ixz, V, rho=rho, S=S, b=b, c=c, alpha_x=alpha_x, gamma0=gamma0, g=g,
+        attitude=attitude,
     )  # fmt: skip
 
 

@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import repo_files
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.linalg import expm
 
 from stabcli import load_aircraft
@@ -465,3 +467,36 @@ def test_a_thrust_step_ends_in_a_steady_climb_at_the_same_speed_and_angle_of_att
     assert np.max(np.abs(V / p.V - 1)) > 0.02  # it did swing
     assert abs(V[-1] / p.V - 1) < 2e-3 and abs(alpha[-1] - p.alpha_x) < 5e-4
     assert X[-1, 7] - alpha[-1] == pytest.approx(0.05, rel=0.01)  # gamma = theta - alpha, wings level
+
+
+_KEYS = ["X_u", "X_w", "X_q", "X_wdot", "Z_u", "Z_w", "Z_q", "Z_wdot", "M_u", "M_w", "M_q", "M_wdot",
+         "Y_v", "Y_p", "Y_r", "L_v", "L_p", "L_r", "N_v", "N_p", "N_r"]  # fmt: skip
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.floats(-2.0, 2.0), min_size=len(_KEYS), max_size=len(_KEYS)),
+    st.floats(-0.35, 0.35),
+    st.floats(-0.2, 0.2),
+    st.floats(0.2, 1.3),
+)
+def test_any_derivative_set_in_any_axes_linearises_back(values, alpha_x, gamma0, rho):
+    """dynamics.from_derivatives for random dimensional derivatives in axes at alpha_x (body axes, with their
+    implied u-dot terms) on a climbing or descending path: the numerical Jacobian of the coefficient model is
+    linear.longitudinal_matrix / lateral_matrix (measured over 200 draws: 4e-12 of the largest entry, the
+    steps 1e-4 and 1e-5 agreeing to 1.7e-9; asserted 1e-7). This is to_coefficients' algebra, the axis
+    rotations and the alpha-dot treatment checked together, with any X_u sign (no reference drag where
+    X_u > 0)."""
+    scale = {"X": 1e2, "Z": 1e3, "Y": 1e2, "M": 1e4, "L": 1e4, "N": 1e4}
+    d = dv.with_alphadot_udot({k: v * scale[k[0]] for k, v in zip(_KEYS, values, strict=True)}, alpha_x)
+    m, Ixx, Iyy, Izz, Ixz, V, g = 5e3, 2e4, 4e4, 5e4, 2e3, 80.0, 9.80665
+    p = dy.from_derivatives(d, m, Ixx, Iyy, Izz, Ixz, V, rho=rho, S=20.0, b=12.0, c=1.7, alpha_x=alpha_x,
+                            gamma0=gamma0, g=g)  # fmt: skip
+    x0, res = dy.reference_state(p)
+    assert np.max(np.abs(res[:3])) < 1e-9 * g
+    J = lz.jacobian(lambda x: dy.derivatives(0.0, x, p), x0, steps=(1e-4, 1e-5)).J
+    U0, W0, theta0 = V * math.cos(alpha_x), V * math.sin(alpha_x), alpha_x + gamma0
+    exact = (linear.longitudinal_matrix(d, m, Iyy, U0, W0, theta0, g),
+             linear.lateral_matrix(d, m, Ixx, Izz, Ixz, U0, W0, theta0, g))  # fmt: skip
+    for A_num, A in zip(lz.split(J), exact, strict=True):
+        assert np.max(np.abs(A_num - A)) < 1e-7 * np.max(np.abs(A))
