@@ -53,6 +53,7 @@ import math
 import re
 
 from ..model.spec import FT, LBF
+from . import yaml_number
 
 __all__ = ["AvlError", "parse_mass", "parse_st", "to_yaml"]
 
@@ -570,10 +571,10 @@ _SMALL = 1e-4  # |derivative| below this is AVL's printed round-off of zero
 
 def _f(x: float) -> str:
     """A number for the YAML file: 10 significant digits, always readable as a float."""
-    if not math.isfinite(x):
-        raise AvlError(f"cannot write the non-finite number {x!r}")
-    text = f"{x:.10g}"
-    return text if any(c in text for c in ".en") else text + ".0"
+    try:
+        return yaml_number(x, 10)
+    except ValueError as exc:
+        raise AvlError(str(exc)) from None
 
 
 def _standard(st: dict) -> tuple[dict, dict, list[str]]:

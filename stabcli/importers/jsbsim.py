@@ -30,6 +30,7 @@ import yaml
 from .. import __version__
 from ..errors import AnalysisError
 from ..model.states import DEFAULT_UNIT, UNITS, canonical, kind
+from . import yaml_number
 
 MISSING = "the JSBSim importer needs the `jsbsim` package: pip install 'stabcli[jsbsim]'"
 FULL_TRIM = 1  # jsbsim.TrimMode.FULL (tFull): all six accelerations to zero with alpha, throttle, pitch trim,
@@ -463,14 +464,10 @@ def _pack(head: str, items: list[str], end: str) -> list[str]:
 def _num(x) -> str:
     """A float at full precision (repr: shortest text that reads back to the same float), written so that any
     YAML reader takes it for a number (YAML 1.1 wants a dot in 1.0e-05)."""
-    x = float(x)
-    if not math.isfinite(x):
-        raise JsbsimError(f"cannot write the non-finite number {x!r}")
-    text = repr(x)
-    if "e" in text and "." not in text.split("e")[0]:
-        mantissa, exponent = text.split("e")
-        text = f"{mantissa}.0e{exponent}"
-    return text
+    try:
+        return yaml_number(x)
+    except ValueError as exc:
+        raise JsbsimError(str(exc)) from None
 
 
 def _g(x, digits: int) -> str:
