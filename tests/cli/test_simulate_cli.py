@@ -113,3 +113,16 @@ def test_no_airspeed_is_a_clear_error_not_a_traceback():
     """A speed perturbation that cancels the speed leaves no angle of attack to evaluate the model at."""
     r = run("simulate", "aircraft/747.yaml", "--perturb", "V=-235.9m/s", "--duration", "1")
     assert r.exit_code == 3 and "airspeed fell to 0 m/s" in r.stderr and r.stdout == ""
+
+
+def test_aileron_and_rudder_inputs_reach_the_model(tmp_path):
+    """Wiring, not data: with Cl_da > 0 (an assumed value, for the sign) an aileron step rolls right (p > 0 at
+    first); with Cn_dr < 0 a rudder step yaws left (r < 0 at first)."""
+    text = Path("aircraft/747-cr2144.yaml").read_text(encoding="utf-8")
+    f = tmp_path / "with-lateral-controls.yaml"
+    lateral = "  Cm_de: -1.45\n  Cl_da: 0.01\n  Cn_dr: -0.1\n"
+    f.write_text(text.replace("  Cm_de: -1.45\n", lateral), encoding="utf-8")
+    h = _history(str(f), "--input", "aileron:step:2deg:0s:0s", "--duration", "1", "--rate", "10")
+    assert h["p"][3] > 0 and h["phi"][-1] > 0
+    h = _history(str(f), "--input", "rudder:step:2deg:0s:0s", "--duration", "1", "--rate", "10")
+    assert h["r"][3] < 0 and h["psi"][-1] < 0

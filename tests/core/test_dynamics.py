@@ -500,3 +500,29 @@ def test_any_derivative_set_in_any_axes_linearises_back(values, alpha_x, gamma0,
              linear.lateral_matrix(d, m, Ixx, Izz, Ixz, U0, W0, theta0, g))  # fmt: skip
     for A_num, A in zip(lz.split(J), exact, strict=True):
         assert np.max(np.abs(A_num - A)) < 1e-7 * np.max(np.abs(A))
+
+
+@pytest.mark.parametrize("alpha_x", [0.0, math.radians(6.0)])
+def test_control_deflections_add_their_coefficients_in_stability_axes(alpha_x):
+    """Each control, deflected 0.05 rad at the reference state, changes the forces and moments by q S (b, c)
+    times its derivatives, in stability axes: body-axis L and N are Cl, Cn rotated by alpha_x, X and Z the lift
+    and drag increments rotated likewise (Kroo Sec. 3.3.1's coefficients; no rates, so the changes are m dV'
+    and I d(omega'); exact up to round-off, asserted 1e-9 of q S b)."""
+    ctrl = {"CL_de": 0.4, "CD_de": 0.01, "Cm_de": -1.5, "CY_dr": 0.2, "Cl_da": 0.2, "Cn_da": -0.02,
+            "Cl_dr": 0.01, "Cn_dr": -0.1}  # fmt: skip
+    P = small(alpha_x, CL_alphadot=0.0, Cm_alphadot=0.0, **ctrl)
+    x0, _ = dy.reference_state(P)
+    base = dy.derivatives(0.0, x0, P)
+    qS, ca, sa = 0.5 * RHO * SMALL["V"] ** 2 * S, math.cos(alpha_x), math.sin(alpha_x)
+    for k, name in enumerate(("elevator", "aileron", "rudder")):
+        u = P.reference_controls()
+        u[k] = 0.05
+        d = dy.derivatives(0.0, x0, P, controls=u) - base
+        F, M = P.m * d[:3], P.inertia @ d[3:6]
+        c = {key[:-3]: v * 0.05 for key, v in ctrl.items() if key.endswith({0: "de", 1: "da", 2: "dr"}[k])}
+        CL, CD, Cm = c.get("CL", 0.0), c.get("CD", 0.0), c.get("Cm", 0.0)
+        CY, Cl, Cn = c.get("CY", 0.0), c.get("Cl", 0.0), c.get("Cn", 0.0)
+        want_F = qS * np.array([-CD * ca + CL * sa, CY, -CD * sa - CL * ca])
+        want_M = qS * np.array([B * (Cl * ca - Cn * sa), C * Cm, B * (Cl * sa + Cn * ca)])
+        assert np.allclose(F, want_F, rtol=0, atol=1e-9 * qS * B), name
+        assert np.allclose(M, want_M, rtol=0, atol=1e-9 * qS * B), name
