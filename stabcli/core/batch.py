@@ -1,7 +1,8 @@
 """Modes of many linear systems at once (parameter sweeps): batched eigen-analysis and batched naming.
 
 For the textbook four-state motions the naming of ``core.modes`` is done here with array operations on all
-points together: participation factors, the two-and-two split by score, numbering of real roots. A system with
+points together: participation factors (``core.modes.eig``, which takes a batch), the two-and-two split by
+score, numbering of real roots. A system with
 other states falls back to ``core.modes.name_modes`` point by point. The two give the same names (tested).
 """
 
@@ -12,18 +13,6 @@ import numpy as np
 from . import modes as single
 from .linear import LATERAL_STATES as LATERAL
 from .linear import LONGITUDINAL_STATES as LONGITUDINAL
-
-
-def participation(A):
-    """Eigenvalues (N, n), right eigenvectors (N, n, n) and participation factors (N, n, n) of A (N, n, n)."""
-    w, R = np.linalg.eig(A)
-    try:
-        Lt = np.linalg.inv(R)
-    except np.linalg.LinAlgError:  # a defective point somewhere: the pseudo-inverse for all
-        Lt = np.linalg.pinv(R)
-    P = np.abs(R * np.swapaxes(Lt, -1, -2))
-    P /= np.maximum(P.sum(axis=-2, keepdims=True), 1e-300)
-    return w, R, P
 
 
 def _scores(P, motion):
@@ -94,7 +83,7 @@ def name_batch(w, P, motion) -> np.ndarray:
 def modes_batch(A, states):
     """(eigenvalues (N, n), names (N, n)) for N systems dx/dt = A[i] x with the given canonical states.
     Numerically zero roots (core.modes.ZERO) are returned as exact zeros, as core.modes reports them."""
-    w, _, P = participation(A)
+    w, _, P = single.eig(A)
     w = np.where(np.abs(w) <= single.ZERO * np.abs(w).max(axis=1, keepdims=True), 0.0, w)
     key = tuple(states)
     if key in (LONGITUDINAL, LATERAL):

@@ -42,12 +42,20 @@ def group_of(state: str) -> str:
 
 
 def eig(A):
-    """Eigenvalues [1/s], right eigenvectors (columns) and participation factors P[k, i] (columns sum to 1)."""
+    """Eigenvalues [1/s], right eigenvectors (columns) and participation factors P[k, i] (columns sum to 1) of
+    A (n, n), or of each of a batch (N, n, n) at once (``core.batch``'s sweeps use the same function)."""
     w, R = np.linalg.eig(A)
     # Rows of R^-1 are the left eigenvectors with l_i r_i = 1. A defective matrix (a repeated root with one
-    # eigenvector) has a singular R; the pseudo-inverse then still gives finite, usable participations.
-    Lt = np.linalg.pinv(R) if np.linalg.cond(R) > 1e12 else np.linalg.inv(R)
-    P = np.abs(R * Lt.T)
+    # eigenvector) has a singular R; the pseudo-inverse then still gives finite, usable participations. The
+    # columns of R have unit length, so an entry of R^-1 above 1e12 means cond(R) above about 1e12.
+    try:
+        Lt = np.linalg.inv(R)
+        bad = ~(np.abs(Lt).max(axis=(-2, -1)) <= 1e12)  # also catches inf and nan
+    except np.linalg.LinAlgError:  # exactly singular somewhere
+        Lt, bad = np.empty_like(R), np.ones(R.shape[:-2], dtype=bool)
+    if np.any(bad):
+        Lt[bad] = np.linalg.pinv(R[bad])
+    P = np.abs(R * np.swapaxes(Lt, -1, -2))
     P /= np.maximum(P.sum(axis=-2, keepdims=True), 1e-300)
     return w, R, P
 

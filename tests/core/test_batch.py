@@ -52,3 +52,17 @@ def test_a_batch_of_points_in_one_call(b747):
     _, names = batch.modes_batch(A, batch.LONGITUDINAL)
     assert set(names[0]) == {"short_period", "phugoid"}
     assert {"short_period_1", "short_period_2"} <= set(names[-1])
+
+
+def test_a_defective_point_in_a_batch_gets_the_participations_it_gets_alone():
+    """One eig for both (core.modes.eig): a Jordan block (one eigenvector for a double root, R singular) in a
+    batch with ordinary matrices. Each point's participations equal those of the point alone (1e-12), all
+    finite, columns summing to 1; the ordinary points are untouched by the defective one."""
+    jordan = np.array([[-1.0, 1.0, 0, 0], [0, -1.0, 0, 0], [0, 0, -2.0, 0.5], [0, 0, -0.5, -2.0]])
+    rng = np.random.default_rng(3)
+    A = np.stack([rng.normal(size=(4, 4)), jordan, rng.normal(size=(4, 4))])
+    w, _, P = single.eig(A)
+    assert np.all(np.isfinite(P)) and np.allclose(P.sum(axis=-2), 1.0)
+    for k in range(3):
+        wk, _, Pk = single.eig(A[k])
+        assert np.allclose(w[k], wk, rtol=0, atol=1e-12) and np.allclose(P[k], Pk, rtol=0, atol=1e-12)
