@@ -2,8 +2,8 @@
 
 For the textbook four-state motions the naming of ``core.modes`` is done here with array operations on all
 points together: participation factors (``core.modes.eig``, which takes a batch), the two-and-two split by
-score, numbering of real roots. A system with
-other states falls back to ``core.modes.name_modes`` point by point. The two give the same names (tested).
+score, numbering of real roots. A system with other states falls back to ``core.modes.name_modes`` point by
+point. The two give the same names (tested).
 """
 
 from __future__ import annotations
