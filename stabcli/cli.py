@@ -88,11 +88,26 @@ def _load_all(files: list[Path]):
     return loaded
 
 
-def _fail_input(problems):
+def _fail_input(problems, outcome: str = "nothing was analysed"):
     from .report import problems_text
 
-    print(problems_text(problems), file=sys.stderr)
+    print(problems_text(problems, outcome), file=sys.stderr)
     raise typer.Exit(2)
+
+
+def _refuse_existing(force: bool, *paths: Path | None):
+    """Before any work: every output file that exists already (without --force) is refused, all at once, and
+    one path given for two outputs is a usage error."""
+    from .errors import Problem
+
+    given = [p for p in paths if p is not None]
+    if len({p.resolve() for p in given}) < len(given):
+        raise typer.BadParameter("one file given for two outputs", param_hint="--output/--plot")
+    if not force:
+        hint = "use --force to replace it"
+        refused = [Problem(str(p), "exists already; not overwritten", hint=hint) for p in given if p.exists()]
+        if refused:
+            _fail_input(refused, "nothing was analysed or written")
 
 
 def _analyse(fn, *args, **kwargs):
@@ -149,6 +164,7 @@ def modes(
         reference = canonical(normalize)
         if reference is None:
             raise typer.BadParameter(f"{normalize!r} is not a state name", param_hint="--normalize")
+    _refuse_existing(force, plot)
     aircraft = _load_all(files)
     judged = qualities or require_level is not None or airplane_class is not None or category is not None
     how = None
@@ -165,7 +181,7 @@ def modes(
 
         if len(results) != 1:
             raise typer.BadParameter("--plot draws one file's modes; give one file", param_hint="--plot")
-        _input_errors(_analyse, plots.poles, results[0], str(plot), force)
+        _input_errors(_analyse, plots.poles, results[0], str(plot), force, outcome=NOT_WRITTEN)
     if format is Format.table:
         console = _console()
         for renderable in report.modes_tables(results, shapes, reference, dimensionless):
@@ -433,6 +449,7 @@ def simulate(
             raise typer.BadParameter(f"{p!r}: expected STATE=VALUE with STATE one of {', '.join(PERTURBABLE)}",
                                      param_hint="--perturb")  # fmt: skip
         changes[name] = _quantity(value, "--perturb")
+    _refuse_existing(force, output, plot)
     (ac,) = _load_all([file])
     if duration / dt < 50_000:
         r = _analyse(analysis.simulate, ac, inputs, changes, duration, dt, rate, attitude)
@@ -442,11 +459,11 @@ def simulate(
             r = _analyse(analysis.simulate, ac, inputs, changes, duration, dt, rate, attitude,
                          lambda x: bar.update(task, completed=x))  # fmt: skip
     if output is not None:
-        _input_errors(_write_output, report.simulation_csv(r), output, force)
+        _input_errors(_write_output, report.simulation_csv(r), output, force, outcome=NOT_WRITTEN)
     if plot is not None:
         from . import plots
 
-        _input_errors(_analyse, plots.time_history, r, str(plot), force)
+        _input_errors(_analyse, plots.time_history, r, str(plot), force, outcome=NOT_WRITTEN)
     if format is Format.csv:  # the time history itself (unless it went to --output)
         if output is None:
             sys.stdout.write(report.simulation_csv(r))
@@ -479,6 +496,7 @@ def sweep(
     """Modes (and static margin) as derivatives, c.g., speed, altitude or mass vary: one vectorised batch."""
     from . import analysis, report
 
+    _refuse_existing(force, plot)
     (ac,) = _load_all([file])
     specs = [_vary(v) for v in vary]
     for name, _, _, n in specs:
@@ -500,7 +518,7 @@ def sweep(
     if plot is not None:
         from . import plots
 
-        _input_errors(_analyse, plots.root_locus, points, ac, str(plot), force)
+        _input_errors(_analyse, plots.root_locus, points, ac, str(plot), force, outcome=NOT_WRITTEN)
     if format is Format.json:
         print(report.to_json([report.sweep_json(points)]))
     elif format is Format.markdown:
@@ -545,14 +563,18 @@ def _write_output(text: str, output: Path | None, force: bool):
     print(f"wrote {output}", file=sys.stderr)
 
 
-def _input_errors(fn, *args):
-    """Run fn; an InputError (e.g. an output file that exists) is reported like a bad input file (exit 2)."""
+NOT_WRITTEN = "it was not written"
+
+
+def _input_errors(fn, *args, outcome: str = "nothing was analysed"):
+    """Run fn; an InputError (e.g. an output file that appeared since ``_refuse_existing`` looked) is reported
+    like a bad input file (exit 2), the summary ending with ``outcome``."""
     from .errors import InputError
 
     try:
         return fn(*args)
     except InputError as exc:
-        _fail_input(exc.problems)
+        _fail_input(exc.problems, outcome)
 
 
 @import_app.command("avl")
@@ -567,6 +589,8 @@ def import_avl(
 ):
     """AVL ST output (and its .mass file) to a stabcli aircraft file; the conversions are recorded in it."""
     from .importers import avl
+
+    _refuse_existing(force, output)
     from .model.yamlload import read_text
 
     def text(path: Path) -> str:
@@ -582,7 +606,7 @@ def import_avl(
 
         file = exc.source or (str(mass) if mass is not None and exc.line is not None else str(st_file))
         _fail_input([Problem(file, exc.message, line=exc.line)])
-    _input_errors(_write_output, yaml_text, output, force)
+    _input_errors(_write_output, yaml_text, output, force, outcome=NOT_WRITTEN)
 
 
 @import_app.command("jsbsim")
@@ -600,6 +624,7 @@ def import_jsbsim(
     """Trim a JSBSim aircraft and linearize it (FGLinearization) into a `state_space` file (needs `jsbsim`)."""
     from .importers import jsbsim
 
+    _refuse_existing(force, output)
     if (speed is None) == (mach is None):
         raise typer.BadParameter("give exactly one of --speed and --mach", param_hint="--speed/--mach")
     try:
@@ -611,7 +636,7 @@ def import_jsbsim(
         print(f"error: {exc}", file=sys.stderr)
         raise typer.Exit(3) from None
     text = jsbsim.to_yaml(model, name=name or f"{aircraft} (JSBSim linearization)")
-    _input_errors(_write_output, text, output, force)
+    _input_errors(_write_output, text, output, force, outcome=NOT_WRITTEN)
 
 
 def _app_for(argv: list[str]) -> typer.Typer:

@@ -41,11 +41,11 @@ def eigenvalue(lam: complex | None, compact: bool = False) -> str:
     return f"{num(lam.real)}{'±' if compact else ' ± '}{num(lam.imag)}i"
 
 
-def problems_text(problems: list[Problem]) -> str:
+def problems_text(problems: list[Problem], outcome: str = "nothing was analysed") -> str:
     files = sorted({p.file for p in problems})
     lines = [f"error: {p}" for p in problems]
     n = len(problems)
-    lines.append(f"{n} problem{'s' if n > 1 else ''} in {', '.join(files)}; nothing was analysed.")
+    lines.append(f"{n} problem{'s' if n > 1 else ''} in {', '.join(files)}; {outcome}.")
     return "\n".join(lines)
 
 

@@ -126,3 +126,18 @@ def test_aileron_and_rudder_inputs_reach_the_model(tmp_path):
     assert h["p"][3] > 0 and h["phi"][-1] > 0
     h = _history(str(f), "--input", "rudder:step:2deg:0s:0s", "--duration", "1", "--rate", "10")
     assert h["r"][3] < 0 and h["psi"][-1] < 0
+
+
+def test_existing_outputs_are_refused_before_any_work(tmp_path):
+    """Both outputs are looked at before the analysis: each existing one is named (exit 2, stdout empty, the
+    files untouched), and one path for two outputs is a usage error."""
+    csv_out, png = tmp_path / "history.csv", tmp_path / "history.png"
+    csv_out.write_text("keep me", encoding="utf-8")
+    png.write_text("and me", encoding="utf-8")
+    r = run("simulate", "aircraft/747.yaml", "--duration", "1", "-o", str(csv_out), "--plot", str(png))
+    assert r.exit_code == 2 and r.stdout == ""
+    assert r.stderr.count("exists already; not overwritten") == 2
+    assert r.stderr.rstrip().endswith("nothing was analysed or written.")
+    assert csv_out.read_text(encoding="utf-8") == "keep me" and png.read_text(encoding="utf-8") == "and me"
+    r = run("simulate", "aircraft/747.yaml", "-o", str(tmp_path / "a"), "--plot", str(tmp_path / "a"))
+    assert r.exit_code == 2 and "one file given for two outputs" in r.stderr
