@@ -471,7 +471,8 @@ def sweep_grid(ac: Aircraft, specs: list[tuple[str, float, float, int]]) -> list
 def sweep(ac: Aircraft, varies: list[tuple[str, np.ndarray]], chunk: int = 50_000):
     """Yield SweepChunks over the grid of ``varies`` [(name, values in SI)], all points of a chunk solved at
     once (batched matrices, eigenvalues and naming). The c.g. moves the moment derivatives by the moment of the
-    forces, M_k -= dx Z_k (k = u, w, q, wdot; dx aft [m]), holding the other derivatives and the inertias."""
+    forces, M_k -= dx Z_k (k = u, w, q, udot, wdot; dx aft [m]), holding the other derivatives and the
+    inertias."""
     from .core.atmosphere import isa
     from .core.static import static_stability
 

@@ -64,6 +64,9 @@ def test_747_geometry_against_published_margins():
     published range; the inputs (tail arm 94-109 ft across sources) do not allow a closer check."""
     s = static_stability(load_aircraft("aircraft/747.yaml")).static
     assert 0.15 <= s.static_margin <= 0.30
-    assert s.cla == pytest.approx(4.92, rel=0.15)  # CR-2144 condition 9 CL_alpha, same caveat
-    # formulas.md Sec. 8 (computed there from SUAVE's 747-200 inputs, p = 0.342): fuselage term about +0.26 /rad
+    # CR-2144 condition 9's CL_alpha 4.92 /rad; rel 0.15 is the spread of the clean-cruise conditions 7-10,
+    # 4.24 to 5.57 /rad (static_published.md Sec. 3 table), which the geometry cannot narrow down
+    assert s.cla == pytest.approx(4.92, rel=0.15)
+    # formulas.md Sec. 8 (computed there from SUAVE's 747-200 inputs, p = 0.342): fuselage term "about"
+    # +0.26 /rad, i.e. two figures; abs 0.02 allows the last figure and the 747-100 vs -200 fuselage difference
     assert s.cm_alpha_parts["fuselage"] == pytest.approx(0.26, abs=0.02)
