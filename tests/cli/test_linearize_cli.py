@@ -12,7 +12,8 @@ from test_modes_cli import MODE_KEYS
 @pytest.mark.parametrize("file", ["aircraft/747.yaml", "aircraft/747-cr2144.yaml"])
 def test_linearize_agrees_with_the_analytic_model(file):
     """Issue 4: for the 747 files the two agree to 1e-4 relative or better; the modes are in the JSON form of
-    `stabcli modes`, with the matrices and the agreement between step sizes."""
+    `stabcli modes`, with the matrices and the agreement between step sizes. The reference state is an
+    equilibrium by construction: its residual is round-off (measured 0 and 1.7e-16 g; asserted 1e-9 g)."""
     r = run("linearize", file, "-f", "json")
     assert r.exit_code == 0, r.stderr
     doc = json.loads(r.stdout)

@@ -22,6 +22,8 @@ def _history(*args):
 
 
 def test_trimmed_flight_stays_trimmed():
+    """The trim at the file's condition is an exact equilibrium (residual 0 for this file), so nothing moves:
+    measured V = 235.9 m/s and alpha = 0 exactly; asserted to the round-off of V = |(u, v, w)|."""
     h = _history("aircraft/747.yaml", "--duration", "20")
     assert list(h) == COLUMNS and h["t"][-1] == pytest.approx(20.0)
     assert max(abs(v - 235.9) for v in h["V"]) < 1e-9 and max(abs(a) for a in h["alpha"]) < 1e-12
@@ -66,7 +68,8 @@ def test_csv_to_a_file_and_a_summary(tmp_path):
 
 
 def test_a_long_run_in_segments_equals_one_run():
-    """The segmented integration behind the progress bar gives exactly the one-piece result."""
+    """The segmented integration behind the progress bar gives exactly the one-piece result (each segment
+    starts from the last state of the one before: the same arithmetic, bit for bit)."""
     import numpy as np
 
     from stabcli import load_aircraft
@@ -80,7 +83,7 @@ def test_a_long_run_in_segments_equals_one_run():
     seen = []
     t1, a = sim.run(params, x0, 0.01, 7.3, every=10)
     t2, b = sim.run(params, x0, 0.01, 7.3, every=10, on_progress=seen.append)
-    assert np.array_equal(t1, t2) and np.allclose(a, b, rtol=0, atol=1e-12) and seen[-1] == 1.0
+    assert np.array_equal(t1, t2) and np.array_equal(a, b) and seen[-1] == 1.0
 
 
 def test_the_nonlinear_model_needs_the_inertias(tmp_path):

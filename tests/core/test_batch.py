@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -41,7 +40,7 @@ def test_batch_and_single_naming_agree(b747, M_w, M_q, L_v, N_v):
         a, b = _single_names(A, states), _batch_names(A, states)
         assert set(a) == set(b), (a, b)
         for name in a:
-            assert b[name] == pytest.approx(a[name], rel=1e-9, abs=1e-12)
+            assert b[name] == a[name]  # one eig for both (numpy's batched eig is bit for bit the single one)
 
 
 def test_a_batch_of_points_in_one_call(b747):

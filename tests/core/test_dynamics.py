@@ -91,11 +91,12 @@ def test_linearisation_reproduces_linear_systems(name):
     p = params_of(ac)
     x0, _ = dy.reference_state(p)
     jac = lz.jacobian(lambda x: dy.derivatives(0.0, x, p), x0, steps=(1e-2, 1e-3, 1e-4, 1e-5))
-    # central differences: the disagreement between successive steps falls as h^2 (x100 per decade) down to
-    # round-off, and the chosen estimate is one of the small steps
+    # central differences: the disagreement between successive steps falls as h^2 (x100 per decade; measured
+    # 0.0100000 +/- 2e-7 for every file; asserted 5 %, a clear h^2 against h or h^3) down to round-off
+    # (1.7e-9 between 1e-4 and 1e-5; asserted 1e-8)
     assert jac.agreement[1] / jac.agreement[0] == pytest.approx(1e-2, rel=0.05)
     assert jac.agreement[-1] < 1e-8
-    assert lz.coupling(jac.J) < 1e-12
+    assert lz.coupling(jac.J) < 1e-12  # measured exactly 0
     systems = {s.motion: s.A for s in linear_systems(ac)}
     for motion, A_num in zip(("longitudinal", "lateral"), lz.split(jac.J), strict=True):
         A = systems[motion]
@@ -107,7 +108,9 @@ def test_linearisation_reproduces_linear_systems(name):
 
 def test_linearisation_of_the_quaternion_form_has_the_same_velocity_rows(case):
     """The u, v, w, p, q, r rows of the quaternion model's Jacobian, over the velocity/rate columns, equal the
-    Euler model's (gravity enters through different attitude states; the rest is the same)."""
+    Euler model's (gravity enters through different attitude states; the rest is the same). Measured 0 (747)
+    and 4.8e-12 (CR-2144, the quaternion of theta0 = 4.6 deg rounding); asserted 1e-9, the differences'
+    round-off at these steps."""
     pe, pq = case["euler_params"], case["quat_params"]
     xe, _ = dy.reference_state(pe)
     xq, _ = dy.reference_state(pq)
@@ -118,9 +121,10 @@ def test_linearisation_of_the_quaternion_form_has_the_same_velocity_rows(case):
 
 # --- integrations -----------------------------------------------------------------------------------------------
 def test_euler_and_quaternion_integrations_agree(case):
-    """20 s from 2 deg alpha and 5 deg/s roll rate, RK4 at 0.01 s. Measured differences: velocities ~5e-12 m/s,
-    rates ~1e-14 rad/s, angles ~1.5e-13 rad, position ~6e-10 m; asserted 1e-6 (m/s, rad/s, rad, m). The
-    quaternion norm stays 1 to ~5e-13 (norm-correcting term, k = 1/s)."""
+    """20 s from 2 deg alpha and 5 deg/s roll rate, RK4 at 0.01 s. Measured differences: velocities and rates
+    5.7e-12 (m/s, rad/s), angles 1.5e-13 rad, position 6.2e-10 m after 4.7 km; asserted 1e-6 in each, far
+    below any modelling difference (the two forms differ only in round-off) yet above the position's growth.
+    The quaternion norm stays 1 to 4.5e-13 (norm-correcting term, k = 1/s; asserted 1e-9)."""
     e, q = case["euler"][:, 0], case["quat"][:, 0]
     assert np.max(np.abs(e[:, 6])) > math.radians(5)  # it did roll
     assert np.max(np.abs(e[:, :6] - q[:, :6])) < 1e-6
@@ -156,7 +160,9 @@ def test_small_perturbation_follows_the_linear_model(case):
 def test_pull_up_through_vertical():
     """A pull-up from theta = 60 deg at q = 0.2 rad/s to 128.75 deg in 6 s, without aerodynamic forces (so the
     exact motion is known: rotation about y at constant rate, ballistic flight of the c.g.): the quaternion
-    form follows it through theta = 90 deg to 1e-9; the Euler form raises ValueError before 90 deg."""
+    form follows it through theta = 90 deg (measured: quaternion 3.8e-12, velocity 3.6e-11 m/s, position
+    4.2e-10 m, the rate exactly; asserted 1e-9, 1e-6, 1e-6 and 1e-12, RK4's error on this smooth motion
+    with room); the Euler form raises ValueError before 90 deg."""
     ac = load_aircraft(str(AIRCRAFT / "747.yaml"))
     _, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
     g, V0, q, th0 = ac.gravity, 100.0, 0.2, math.radians(60.0)
@@ -206,12 +212,14 @@ def test_euler_kinematics_reject_the_singularity_and_bad_input():
 
 def test_attitude_conversions_round_trip_and_match():
     """Euler -> quaternion -> Euler is the identity for |theta| < 90 deg; the two direction-cosine matrices
-    agree (the quaternion one from the standard formula, not Kroo's garbled print) and are orthonormal."""
+    agree (the quaternion one from the standard formula, not Kroo's garbled print) and are orthonormal. All
+    measured at 2.4e-15 or below (round-off of a few operations); asserted 1e-14, and 1e-12 for the round
+    trip through arcsin and arctan2."""
     rng = np.random.default_rng(1)
     ang = np.column_stack([rng.uniform(-3.1, 3.1, 200), rng.uniform(-1.5, 1.5, 200), rng.uniform(-3.1, 3.1, 200)])
     quat = dy.euler_to_quaternion(*ang.T)
     assert np.allclose(np.linalg.norm(quat, axis=-1), 1.0, atol=1e-14)
-    assert np.max(np.abs(dy.quaternion_to_euler(quat) - ang)) < 1e-9
+    assert np.max(np.abs(dy.quaternion_to_euler(quat) - ang)) < 1e-12
     B = dy.dcm_euler(*ang.T)
     assert np.max(np.abs(dy.dcm_quaternion(quat) - B)) < 1e-14
     assert np.max(np.abs(B @ np.swapaxes(B, -1, -2) - np.eye(3))) < 1e-14
@@ -233,7 +241,9 @@ def test_rk4_is_fourth_order_on_a_batch(case):
 
 
 def test_jacobian_and_split():
-    """Central differences on a known function, and split's state order."""
+    """Central differences on a known function, and split's state order. The 1e-4 estimate's error is
+    h^2/6 times the third derivative, 4e-8 (measured 4.0e-8; asserted 1e-7); successive disagreements fall
+    100-fold per decade (measured 0.0100; asserted at least 50-fold)."""
     f = lambda x: np.stack([x[:, 0] ** 3, np.sin(x[:, 1]) * x[:, 0]], -1)  # noqa: E731
     x0 = np.array([2.0, 0.5])
     jac = lz.jacobian(f, x0, steps=(1e-2, 1e-3, 1e-4))
@@ -387,9 +397,11 @@ def test_a_batch_of_coefficient_sets_integrates_as_its_members():
 def test_trim_finds_angle_of_attack_elevator_and_thrust():
     """With a reference lift coefficient 2 % short of the weight, the Newton trim (core.simulate.trim_level)
     raises the angle of attack and deflects the elevator as the linear trim equations predict (Kroo Sec. 3.5:
-    CL_alpha da + CL_de de = 0.02 CL, Cm_alpha da + Cm_de de = 0), to 2 % (the neglected terms are of second
-    order: da ~ 0.002 rad); the residual u', w', q' is below 1e-10 g; thrust rises by about the induced drag
-    change CD_alpha da q S. At the file's own condition it is the reference state."""
+    CL_alpha da + CL_de de = 0.02 CL, Cm_alpha da + Cm_de de = 0): measured 0.64 % off for both (asserted 2 %:
+    the linear equations drop terms of relative order da and CD/CL, each about 1 %); the residual u', w', q'
+    is 1.7e-13 g (asserted 1e-10 g, the Newton tolerance); the thrust rises by the drag change CD_alpha da q S,
+    measured 0.63 % off (asserted 10 %: the lift's tilt with da also enters). At the file's own condition
+    the trim is the reference state itself."""
     from stabcli.core import simulate as sim
 
     CL_de, Cm_de = 0.4, -1.5

@@ -95,4 +95,6 @@ def test_747_levels_from_published_roots():
     assert q.level(q.assess("spiral", complex(-0.0073, 0), "b", "iii")) == 1
     assert q.level(q.assess("phugoid", pair(0.0673, 0.0489), "b", "iii")) == 1
     assert q.assess("height", complex(-0.01, 0), "b", "iii") == []  # no criterion: level None
-    assert cmath.isclose(pair(0.947, 0.0349), complex(-0.0330503, 0.9464232), rel_tol=1e-6)
+    # the helper itself: -zeta omega_n = -0.0330503 and omega_n sqrt(1 - zeta^2) = 0.9464231, worked to 7 figures
+    # (hence 1e-7, half a unit in the 7th)
+    assert cmath.isclose(pair(0.947, 0.0349), complex(-0.0330503, 0.9464231), rel_tol=1e-7)
