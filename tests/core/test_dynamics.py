@@ -538,3 +538,16 @@ def test_control_deflections_add_their_coefficients_in_stability_axes(alpha_x):
         want_M = qS * np.array([B * (Cl * ca - Cn * sa), C * Cm, B * (Cl * sa + Cn * ca)])
         assert np.allclose(F, want_F, rtol=0, atol=1e-9 * qS * B), name
         assert np.allclose(M, want_M, rtol=0, atol=1e-9 * qS * B), name
+
+
+def test_a_trim_that_cannot_converge_says_so_with_its_residual():
+    """An elevator that moves nothing (Cm_de = CL_de = 0) cannot balance a lift coefficient 2 % short of the
+    weight: trim_level raises NoConvergence carrying the residual (u', w', q') instead of returning a state
+    (analysis.simulate turns it into exit 3)."""
+    from stabcli.core import simulate as sim
+
+    CL = small().coefficients[0]
+    P = small(CL=0.98 * CL, Cm_de=0.0, CL_de=0.0)
+    with pytest.raises(sim.NoConvergence) as err:
+        sim.trim_level(P, pitch_control=True)
+    assert len(err.value.residual) == 3 and np.max(np.abs(err.value.residual)) > 0
