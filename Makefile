@@ -25,7 +25,7 @@ test: lint
 	$(PY) -m pytest
 	$(VENV)/bin/stabcli check aircraft/*.yaml
 
-bench: $(VENV)/.base
+bench: $(VENV)/.dev  # dev: JSBSim for the simulation comparison
 	$(PY) benchmarks/startup.py
 	$(PY) benchmarks/sweep.py
 	$(PY) benchmarks/simulate.py
