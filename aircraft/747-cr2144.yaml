@@ -73,7 +73,7 @@ expect:
       omega_n: 0.964
       zeta: 0.387
       period: {value: 7.0, abs: 0.5}
-      time_to_half: {value: 1.86, abs: 0.0286}
+      time_to_half: {value: 1.86, abs: 0.0236}
       stable: true
     phugoid: {omega_n: 0.0673, zeta: 0.0489, period: {value: 93, abs: 1.43}, stable: true}
     spiral: {eigenvalue: [-0.0073, 0], time_to_half: {value: 95, abs: 1.45}, stable: true}

@@ -83,11 +83,12 @@ expect:
   modes:
     # With them, Kroo ch. 3.6's figures for this airplane and condition: short period about 7 s with time to
     # half 1.86 s, phugoid about 93 s, spiral time to half about 95 s. Round figures: "about 7" to the nearest
-    # second, the others to their last digit plus 1 % for the rounding of the data behind them.
+    # second, the others to half a unit in their last digit plus 1 % for the rounding of the data behind them
+    # (1.86: 0.005 + 0.0186 = 0.0236; 93: 0.5 + 0.93 = 1.43; 95: 0.5 + 0.95 = 1.45).
     short_period:
       eigenvalue: [-0.3719, 0.8875]
       period: {value: 7.0, abs: 0.5}
-      time_to_half: {value: 1.86, abs: 0.0286}
+      time_to_half: {value: 1.86, abs: 0.0236}
       stable: true
     phugoid:
       eigenvalue: [-0.003289, 0.06723]

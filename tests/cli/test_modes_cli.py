@@ -48,11 +48,14 @@ def test_json_follows_the_contract():
         assert (m["time_to_half"] is None) == (re > 0) and (m["time_to_double"] is None) == (re < 0)
     # Etkin & Reid (1996) p. 166: 747 short period -0.3719 +/- 0.8875i, i.e. period 2 pi/0.8875 = 7.080 s and time
     # to half ln 2/0.3719 = 1.864 s. rel 2e-3: E&R computed their roots from derivatives they print rounded to 4
-    # figures; the exact root of the printed derivatives is 0.07 % from theirs.
+    # figures; the exact root of the printed derivatives is 0.07 % from theirs (measured: period 7.0842 s,
+    # +0.065 %; time to half 1.8649 s, +0.058 %).
     sp = next(m for m in doc["modes"] if m["name"] == "short_period")
     assert sp["period"] == pytest.approx(2 * math.pi / 0.8875, rel=2e-3)
     assert sp["time_to_half"] == pytest.approx(math.log(2) / 0.3719, rel=2e-3)
-    assert doc["flight"]["dynamic_pressure"] == pytest.approx(0.5 * 0.3045 * 235.9**2)
+    # q = rho V^2/2 with the file's flight.density 0.3045 kg/m^3 (aircraft/747.yaml: Etkin & Reid's value at
+    # 40,000 ft) and speed 235.9 m/s: one product, measured equal to the bit; rel 1e-14 allows another order
+    assert doc["flight"]["dynamic_pressure"] == pytest.approx(0.5 * 0.3045 * 235.9**2, rel=1e-14)
 
 
 def test_several_files_give_a_json_array_in_order():
@@ -65,7 +68,8 @@ def test_csv_and_markdown():
     r = run("modes", "aircraft/747.yaml", "aircraft/747-cr2144.yaml", "-f", "csv")
     rows = list(csv.DictReader(io.StringIO(r.stdout)))
     assert len(rows) == 10 and rows[0]["mode"] == "short_period" and rows[0]["stable"] == "true"
-    assert float(rows[0]["eigenvalue_imag"]) == pytest.approx(0.8875, rel=2e-3)  # E&R p. 166, as above
+    # E&R p. 166, rel 2e-3 as above; measured 0.88692, -0.065 %
+    assert float(rows[0]["eigenvalue_imag"]) == pytest.approx(0.8875, rel=2e-3)
     md = run("modes", "aircraft/747.yaml", "-f", "markdown").stdout
     assert "| longitudinal | short_period |" in md and "### Boeing 747-100" in md
 

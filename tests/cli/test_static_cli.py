@@ -18,7 +18,9 @@ def test_static_json_keys_and_cg_override():
     a = json.loads(run("static", ANDERSON, "-f", "json").stdout)
     b = json.loads(run("static", ANDERSON, "-f", "json", "--cg", str(0.45 * CHORD)).stdout)
     assert b["neutral_point"] == pytest.approx(a["neutral_point"], rel=1e-12)
-    # the file's c.g. is at h = 0.35 (Anderson Examples 7.3-7.7, the file's `cg:`): h = 0.45 is 0.10 c further aft
+    # the file's c.g. is at h = 0.35 (Anderson Examples 7.3-7.7, the file's `cg:`): h = 0.45 is 0.10 c further aft.
+    # Measured 1.1e-10 off 0.10, not round-off: the file prints the chord and the c.g. to 9 figures (1.37840488 m,
+    # 0.482441706 m) for 0.1 sqrt(190) m and 0.35 of it, while --cg is 0.45 CHORD in full; abs 1e-9, about 10 times
     assert b["static_margin"] == pytest.approx(a["static_margin"] - 0.10, abs=1e-9)
     assert set(a["kroo"]) == {"dcm_dcl", "neutral_point", "neutral_point_mac", "static_margin"}
     assert a["verdict"] == "stable"
@@ -69,9 +71,11 @@ def test_geometry_commands_need_a_geometry_section():
 
 def test_dimensionless_mass_of_the_747():
     """Kroo 3.3.3 with the Etkin & Reid 747 numbers: mu = 2m/(rho S c) = 2 (2.83176e6/9.81)/(0.3045 x 511 x 8.324)
-    = 445.7 and i_yy = 8 Iyy/(rho S c^3) = 8 x 0.449e8/(0.3045 x 511 x 8.324^3) = 4002.5 (hand arithmetic)."""
+    = 445.7 and i_yy = 8 Iyy/(rho S c^3) = 8 x 0.449e8/(0.3045 x 511 x 8.324^3) = 4002.5 (hand arithmetic).
+    Measured 445.735 and 4002.505: each hand figure is correctly rounded. i_yy is asserted to half a unit in its
+    last figure, 0.05; mu keeps rel 1e-4 (0.045), already a little inside its half unit."""
     doc = json.loads(run("modes", "aircraft/747.yaml", "-f", "json", "--dimensionless").stdout)
     d = doc["dimensionless"]
-    assert d["mu"] == pytest.approx(445.7, rel=1e-4) and d["i_yy"] == pytest.approx(4002.5, rel=1e-4)
+    assert d["mu"] == pytest.approx(445.7, rel=1e-4) and d["i_yy"] == pytest.approx(4002.5, abs=0.05)
     assert d["time_scale"] == pytest.approx(8.324 / (2 * 235.9))
     assert list(doc)[:4] == ["file", "name", "flight", "modes"]

@@ -14,7 +14,10 @@ from stabcli import load_aircraft, modes
 
 
 def test_sweep_points_equal_single_runs(tmp_path):
-    """Each sweep point has the roots and names `stabcli modes` gives for that one value (M_w edited in)."""
+    """Each sweep point has the roots and names `stabcli modes` gives for that one value (M_w edited in). The
+    sweep builds each point's matrix and solves it with the same eig as a single run: measured equal to the bit at
+    every point. rel 1e-12 allows the batched build another order of operations (round-off, ~1e-14 on the 0.007
+    1/s spiral); abs 1e-15 1/s only for a root passing through zero."""
     r = run("sweep", "aircraft/747.yaml", "--vary", "M_w=-1.6e5:1e5:3", "-f", "json")
     assert r.exit_code == 0, r.stderr
     doc = {"points": json.loads(r.stdout)}
@@ -27,7 +30,7 @@ def test_sweep_points_equal_single_runs(tmp_path):
         got = {m["name"]: complex(*m["eigenvalue"]) for m in p["modes"]}
         assert set(got) == set(one)
         for name, lam in one.items():
-            assert got[name] == pytest.approx(lam, rel=1e-9, abs=1e-12)
+            assert got[name] == pytest.approx(lam, rel=1e-12, abs=1e-15)
     changes = [c for p in doc["points"] for c in p["changes"]]
     assert any("short_period became short_period_1, short_period_2" in c for c in changes)
 
@@ -60,7 +63,9 @@ def test_approximations_beside_the_exact_roots():
     """Kroo 3.6.2 via Lanchester for the 747: 0.138 x 774 ft/s = 107 s against the exact 93 s."""
     doc = json.loads(run("modes", "aircraft/747-cr2144.yaml", "--approx", "-f", "json").stdout)
     lan = next(a for a in doc["approximations"] if a["method"] == "Lanchester")
-    assert lan["approximate_value"] == pytest.approx(0.138 * 774, rel=2e-3)
+    # Kroo's 0.138 is sqrt(2) pi/32.174 = 0.13809 rounded (as in tests/core/test_approximations.py): measured
+    # 106.88 s, +0.065 %; rel 1e-3 allows that rounding
+    assert lan["approximate_value"] == pytest.approx(0.138 * 774, rel=1e-3)
     assert lan["exact_value"] == pytest.approx(93, abs=1.0)  # Kroo 3.6.2 "about 93 seconds": 2 figures, +-1 s
     sp = next(a for a in doc["approximations"] if a["mode"] == "short_period")
     assert sp["error"] < 0.01  # Etkin: the constant-speed short period is within 1 %

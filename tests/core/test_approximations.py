@@ -66,9 +66,10 @@ def test_lanchester_period_of_the_747_is_etkin_reids_107_s():
 
 
 def test_lanchester_damping_is_0_7071_over_L_D():
-    """[K]: zeta = 0.7071/(L/D); at L/D = 10, 0.07071 (E&R sec. 6.3: 1/(sqrt 2 L/D), the same)."""
+    """[K]: zeta = 0.7071/(L/D); at L/D = 10, 0.07071 (E&R sec. 6.3: 1/(sqrt 2 L/D), the same). Kroo prints 4
+    figures: measured 0.0707107 (6.8e-7 away); asserted to half a unit in the last printed figure, 5e-6."""
     _, zeta = ap.lanchester_phugoid(V, G, lift_to_drag=10.0)
-    assert zeta == pytest.approx(0.07071, rel=1e-4)
+    assert zeta == pytest.approx(0.07071, abs=5e-6)
 
 
 def test_lanchester_period_is_within_20_percent_of_the_exact_phugoid():
@@ -84,14 +85,16 @@ def test_phugoid_formula_by_hand():
     X_u/m = -1982/288660.55 = -0.0068662;  omega_n^2 = 9.81 x 25950/(288660.55 x 235.9) = 254569.5/68095024 =
     0.0037384, omega_n = 0.061143 rad/s;  real part X_u/(2m) = -0.0034331;
     imag = sqrt(0.0037384 - 0.0034331^2) = 0.061046;  T = 2 pi/0.061046 = 102.92 s;
-    zeta = 1982/(2 x 288660.55 x 0.061143) = 0.05615. (E&R print no figure for this form.)"""
+    zeta = 1982/(2 x 288660.55 x 0.061143) = 0.05615. (E&R print no figure for this form.)
+    Each hand figure is the correctly rounded value of the function's (measured: -0.00343310, 0.0610464,
+    102.9248 s, 0.0561488), so each is asserted to half a unit in its last written figure."""
     d, (_, _, _, _, m), _ = data()
     lam = ap.phugoid(d, m, V, G)
     assert isinstance(lam, complex)
-    assert lam.real == pytest.approx(-0.0034331, rel=1e-4)
-    assert lam.imag == pytest.approx(0.061046, rel=1e-4)
-    assert period(lam) == pytest.approx(102.92, rel=1e-4)
-    assert -lam.real / abs(lam) == pytest.approx(0.05615, rel=1e-3)
+    assert lam.real == pytest.approx(-0.0034331, abs=5e-8)  # measured 1.9e-9 away
+    assert lam.imag == pytest.approx(0.061046, abs=5e-7)  # measured 3.7e-7 away
+    assert period(lam) == pytest.approx(102.92, abs=5e-3)  # measured 4.8e-3 away: 102.9248 rounds down
+    assert -lam.real / abs(lam) == pytest.approx(0.05615, abs=5e-6)  # measured 1.2e-6 away
 
 
 def test_phugoid_period_within_20_percent_of_exact():
@@ -108,12 +111,13 @@ def test_short_period_formula_by_hand():
     b = (Z_q + m u0)/(m - Z_wdot) = (-452400 + 68095024)/286751.55 = 235.8928;
     M_q + M_wdot b = -1.521e7 - 17020 x 235.8928 = -1.9225e7, /Iyy (0.449e8) = -0.428171;
     trace = a - 0.428171 = -0.743078; det = (a M_q - b M_w)/Iyy = (4.7898e6 - 3.6870e7)/0.449e8 = 0.927835;
-    lambda = -0.743078/2 +/- i sqrt(0.927835 - 0.371539^2) = -0.371539 +/- 0.888703i."""
+    lambda = -0.743078/2 +/- i sqrt(0.927835 - 0.371539^2) = -0.371539 +/- 0.888703i. Measured -0.37153907 +
+    0.88870319i: asserted to half a unit in the 6th written decimal, 5e-7."""
     d, (_, Iyy, _, _, m), _ = data()
     lam = ap.short_period(d, m, Iyy, V)
     assert isinstance(lam, complex)
-    assert lam.real == pytest.approx(-0.371539, rel=1e-5)
-    assert lam.imag == pytest.approx(0.888703, rel=1e-5)
+    assert lam.real == pytest.approx(-0.371539, abs=5e-7)  # measured 7.1e-8 away
+    assert lam.imag == pytest.approx(0.888703, abs=5e-7)  # measured 1.9e-7 away
 
 
 def test_short_period_within_1_percent_of_exact():
@@ -129,7 +133,9 @@ def test_short_period_within_1_percent_of_exact():
 
 def test_overdamped_short_period_returns_both_real_roots_sorted():
     """A weak pitch stiffness (M_w = -1e3) and heavy damping give two real roots: the function returns both, sorted
-    ascending, equal to the eigenvalues of the reduced 2x2 system written from its docstring's equations."""
+    ascending, equal to the eigenvalues of the reduced 2x2 system written from its docstring's equations. The
+    same two roots computed two ways (closed-form quadratic, numpy's eig): round-off only, measured 1.3e-16
+    relative at worst (roots -0.533 and -0.210, well apart); rel 1e-14 is about 100 times that."""
     d, (_, Iyy, _, _, m), _ = data()
     d["M_w"] = -1.0e3
     roots = ap.short_period(d, m, Iyy, V)
@@ -141,7 +147,7 @@ def test_overdamped_short_period_returns_both_real_roots_sorted():
         [[a, b], [(d["M_w"] + d["M_wdot"] * a) / Iyy, (d["M_q"] + d["M_wdot"] * b) / Iyy]]
     )  # (m - Z_wdot) w' = Z_w w + (Z_q + m u0) q;  Iyy q' - M_wdot w' = M_w w + M_q q
     expected = np.sort(np.linalg.eigvals(A).real)
-    assert [r.real for r in roots] == pytest.approx(list(expected), rel=1e-9)
+    assert [r.real for r in roots] == pytest.approx(list(expected), rel=1e-14)
 
 
 # --- roll ---------------------------------------------------------------------------------------------------
@@ -149,26 +155,31 @@ def test_roll_one_dof_is_etkin_reids_minus_0_434():
     """[ER] eq. (6.8,8): "The result obtained from (6.8,8) for the B747 example is lambda_R = -0.434". [hand]:
     Ixx Izz - Ixz^2 = 0.247e8 x 0.673e8 - 0.212e7^2 = 1.65782e15; L_p' = (0.673e8 x -1.076e7 + (-0.212e7) x
     (-1.330e6))/1.65782e15 = (-7.24148e14 + 2.8196e12)/1.65782e15 = -0.43511. It rounds to -0.435; E&R's -0.434 is
-    0.25 % away (their rounding or unrounded data), so rel 0.5 % against the printed figure."""
+    0.25 % away (their rounding or unrounded data), so rel 0.5 % against the printed figure. The hand -0.43511
+    (measured -0.4351077) is asserted to half a unit in its 5th decimal, 5e-6."""
     d, (Ixx, _, Izz, Ixz, _), _ = data()
     lam = ap.roll(d, Ixx, Izz, Ixz)
     assert lam.imag == 0
-    assert lam.real == pytest.approx(-0.43511, rel=1e-4)
+    assert lam.real == pytest.approx(-0.43511, abs=5e-6)  # measured 2.3e-6 away
     assert lam.real == pytest.approx(-0.434, rel=5e-3)
 
 
 def test_roll_without_ixz_is_Lp_over_Ixx():
-    """With Ixz = 0, L_p' = L_p/Ixx: -1.076e7/0.247e8 = -0.435628 [hand] (Nelson's and McRuer's form)."""
+    """With Ixz = 0, L_p' = L_p/Ixx: -1.076e7/0.247e8 = -0.435628 [hand] (Nelson's and McRuer's form). Measured
+    -0.43562753: asserted to half a unit in the 6th written decimal, 5e-7."""
     d, (Ixx, _, Izz, _, _), _ = data()
-    assert ap.roll(d, Ixx, Izz, 0.0).real == pytest.approx(-0.435628, rel=1e-5)
+    assert ap.roll(d, Ixx, Izz, 0.0).real == pytest.approx(-0.435628, abs=5e-7)  # measured 4.7e-7 away
 
 
 def test_roll_one_dof_is_about_23_percent_slow():
     """[ER] eq. (6.8,8): -0.434 is "23 % smaller than the true value -0.562. This approximation is quite rough."
-    So within 25 % of the exact root, on the slow side. (A 5 % tolerance is impossible for this airplane.)"""
+    So within 25 % of the exact root, on the slow side. (A 5 % tolerance is impossible for this airplane.)
+    The exact root of the file's data is -0.56326, 0.22 % from E&R's -0.562: more than half a unit in its 3rd
+    figure (0.09 %): the file holds E&R's printed, rounded data (Ixx = 0.247e8 to 3 figures, up to 0.2 %, and
+    the roll root goes nearly as 1/Ixx; derivatives to 4 figures), not the numbers they solved. So rel 0.5 %."""
     d, (Ixx, _, Izz, Ixz, _), exact = data()
     lam, true = ap.roll(d, Ixx, Izz, Ixz).real, exact["roll"].real
-    assert true == pytest.approx(-0.562, rel=5e-3)  # [ER]'s true value
+    assert true == pytest.approx(-0.562, rel=5e-3)  # [ER]'s true value; measured 0.22 % away
     assert abs(lam / true - 1) < 0.25
     assert abs(lam) < abs(true)
 
@@ -180,11 +191,12 @@ def test_roll_spiral_is_etkin_reids_printed_pair():
     N_v' = 0.00356657, L_p' = -0.435108, N_p' = -0.00605604, L_r' = 0.414336, N_r' = -0.145801;
     A = 235.9 N_v' = 0.841354; B = 235.9 (L_v' N_p' - L_p' N_v') - 9.81 L_v' = 235.9 x 0.00162886 + 0.124615 =
     0.508842; C = 9.81 (L_v' N_r' - L_r' N_v') = 0.00367220; roots (-B -/+ sqrt(B^2 - 4AC))/(2A) = -0.007305,
-    -0.597485. The printed spiral is 0.5 % away (3-figure rounding of E&R's working), so rel 1 %."""
+    -0.597485. The printed spiral is 0.5 % away (3-figure rounding of E&R's working), so rel 1 %. The hand roots
+    (measured -0.0073050002, -0.59748506) are asserted to half a unit in their 6th written decimal, 5e-7."""
     d, (Ixx, _, Izz, Ixz, _), _ = data()
     lam_s, lam_r = ap.roll_spiral(d, Ixx, Izz, Ixz, V, G)
-    assert lam_s.real == pytest.approx(-0.007305, rel=1e-3)
-    assert lam_r.real == pytest.approx(-0.597485, rel=1e-5)
+    assert lam_s.real == pytest.approx(-0.007305, abs=5e-7)  # measured 2e-10 away
+    assert lam_r.real == pytest.approx(-0.597485, abs=5e-7)  # measured 5.7e-8 away
     assert lam_s.real == pytest.approx(-0.00734, rel=0.01)
     assert lam_r.real == pytest.approx(-0.597, rel=0.01)
 
@@ -200,20 +212,26 @@ def test_roll_spiral_within_etkin_reids_stated_errors_of_exact():
 def test_spiral_of_the_747_is_stable_and_close():
     """Sign [hand]: L_v N_r - L_r N_v = (-3.062e5)(-8.934e6) - (9.925e6)(2.131e5) = 2.73559e12 - 2.11502e12 =
     6.2057e11 > 0: stable, as Kroo 3.6.3 says of the 747 (time to half about 95 s) and the exact root (-0.00726)
-    shows. Size: [ER] (6.8,11) "within about 1 %": 2 % here (a loose 50 % would not notice a broken formula)."""
+    shows. Size: [ER] (6.8,11) "within about 1 %": 2 % here (a loose 50 % would not notice a broken formula);
+    measured 0.6 %. The hand 6.2057e11 (measured 6.205733e11) is asserted to half a unit in its last figure."""
     d, (Ixx, _, Izz, Ixz, m), exact = data()
     lam, stable = ap.spiral(d, m, Ixx, Izz, Ixz, V, G)
     assert stable and lam.real < 0 and lam.imag == 0
-    assert d["L_v"] * d["N_r"] - d["L_r"] * d["N_v"] == pytest.approx(6.2057e11, rel=1e-4)
+    assert d["L_v"] * d["N_r"] - d["L_r"] * d["N_v"] == pytest.approx(6.2057e11, abs=5e6)  # measured 3.3e6
     assert exact["spiral"].real < 0
     assert abs(lam.real / exact["spiral"].real - 1) < 0.02
-    assert math.log(2) / abs(lam.real) == pytest.approx(95, rel=0.05)  # [K] 3.6.3: "about 95 seconds"
+    # [K] 3.6.3: "damps to half amplitude in 95 seconds under typical conditions". Measured 94.89 s (-0.12 %), but
+    # Kroo names neither the condition nor the data, so his 95 s is a magnitude, not a worked value of this file:
+    # 5 % stays. The size of the root is pinned by the 2 % check against the exact root above.
+    assert math.log(2) / abs(lam.real) == pytest.approx(95, rel=0.05)
 
 
 def test_spiral_criterion_flips_with_the_exact_root():
     """Less dihedral effect (L_v = -1.0e5 N s): L_v N_r - L_r N_v = 8.934e11 - 2.11502e12 < 0 [hand]. The
     criterion says unstable, the approximate root is positive, and so is the exact spiral root of the full
-    lateral matrix (core.linear) with the same data."""
+    lateral matrix (core.linear) with the same data. Measured: approximate 0.017995 against exact 0.017754 1/s,
+    +1.4 %. That is the approximation's error (E&R: "about 1 %" for the stable 747), not round-off, so the bound
+    is about twice it: 3 %."""
     d, (Ixx, _, Izz, Ixz, m), _ = data()
     d["L_v"] = -1.0e5
     lam, stable = ap.spiral(d, m, Ixx, Izz, Ixz, V, G)
@@ -222,7 +240,7 @@ def test_spiral_criterion_flips_with_the_exact_root():
     real = [x.real for x in w if abs(x.imag) < 1e-12]
     slowest = min(real, key=abs)
     assert slowest > 0
-    assert lam.real == pytest.approx(slowest, rel=0.05)
+    assert lam.real == pytest.approx(slowest, rel=0.03)
 
 
 # --- Dutch roll ---------------------------------------------------------------------------------------------
@@ -230,24 +248,32 @@ def test_dutch_roll_is_etkin_reids_printed_root():
     """[ER] eq. (6.8,12): "The result obtained from (6.8,12) for our example is lambda_DR = -0.1008 +/- 0.9157i,
     or T = 6.86 sec". [hand]: Y_v/m = -16100/288660.55 = -0.0557749; N_r' = -0.145801; N_v' = 0.00356657;
     Y_v/m + N_r' = -0.201576 -> real part -0.100788; Y_v N_r'/m + u0 N_v' = 0.00813202 + 0.841354 = 0.849486;
-    imag = sqrt(0.849486 - 0.100788^2) = 0.916148; T = 2 pi/0.916148 = 6.8583 s. Printed to 4 figures: 0.1 %."""
+    imag = sqrt(0.849486 - 0.100788^2) = 0.916148; T = 2 pi/0.916148 = 6.8583 s. The hand roots (measured
+    -0.10078781 + 0.91614819i) are asserted to half a unit in their 6th written decimal, 5e-7. E&R's -0.1008 and
+    6.86 s are the correctly rounded figures (half a unit in their last figure asserted); their 0.9157 is 4.5
+    units of its last figure from the 0.9161 of their own formula (0.05 %, their working's rounding, like the
+    roll's -0.434 above), so rel 0.1 %, about twice that."""
     d, (Ixx, _, Izz, Ixz, m), _ = data()
     lam = ap.dutch_roll(d, m, Ixx, Izz, Ixz, V)
     assert isinstance(lam, complex)
-    assert lam.real == pytest.approx(-0.100788, rel=1e-4)
-    assert lam.imag == pytest.approx(0.916148, rel=1e-5)
-    assert lam.real == pytest.approx(-0.1008, rel=1e-3)
-    assert lam.imag == pytest.approx(0.9157, rel=1e-3)
-    assert period(lam) == pytest.approx(6.86, rel=1e-3)
+    assert lam.real == pytest.approx(-0.100788, abs=5e-7)  # measured 1.9e-7 away
+    assert lam.imag == pytest.approx(0.916148, abs=5e-7)  # measured 1.9e-7 away
+    assert lam.real == pytest.approx(-0.1008, abs=5e-5)  # measured 1.2e-5 away
+    assert lam.imag == pytest.approx(0.9157, rel=1e-3)  # measured 4.9e-4 relative
+    assert period(lam) == pytest.approx(6.86, abs=5e-3)  # measured 6.8583 s, 1.7e-3 away
 
 
 def test_dutch_roll_period_good_damping_much_overestimated():
     """[ER] after (6.8,12): "The approximation for the period is seen to be useful (an error of about 3 %) but
     the damping is very much overestimated" (-0.1008 against the true -0.0330: x3.05). Period within 5 %;
-    the real part between 2.5 and 3.5 times the exact one, i.e. the known, unsafe-side error is pinned."""
+    the real part between 2.5 and 3.5 times the exact one, i.e. the known, unsafe-side error is pinned.
+    Measured: period +3.4 %, real part x3.05, |lambda| -2.7 %: the approximation's own errors, so the 5 % bounds
+    sit at about 1.5 times E&R's "about 3 %". The exact real part of the file's data, -0.033082, is 0.25 % from
+    E&R's -0.0330, more than half a unit in its 3rd figure (0.15 %), for the reason given for the roll root
+    above; rel 0.5 %, twice it."""
     d, (Ixx, _, Izz, Ixz, m), exact = data()
     lam, dr = ap.dutch_roll(d, m, Ixx, Izz, Ixz, V), exact["dutch_roll"]
-    assert dr.real == pytest.approx(-0.0330, rel=5e-3)  # [ER]'s true value
+    assert dr.real == pytest.approx(-0.0330, rel=5e-3)  # [ER]'s true value; measured 0.25 % away
     assert abs(period(lam) / period(dr) - 1) < 0.05
     assert 2.5 < lam.real / dr.real < 3.5
     assert abs(abs(lam) / abs(dr) - 1) < 0.05  # |lambda|: 0.9217 against 0.9476, -2.7 %

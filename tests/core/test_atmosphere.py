@@ -265,6 +265,11 @@ def test_scalar_in_floats_out():
 
 
 def test_vectorised_equals_scalar():
+    """An array of altitudes gives, element by element, what each altitude gives alone. Both paths run the same
+    numpy expressions (the scalar one on 0-d arrays); measured: equal to the bit here. rtol 1e-14 (about 45 ulp)
+    leaves room for numpy's SIMD loops for exp and power, which on some CPUs may take another path for an array
+    than for a single value and differ by a few ulp; every other operation is a correctly rounded +, -, *, / or
+    sqrt."""
     z = np.array([-5000.0, -1234.5, 0.0, 1000.0, 10999.0, 12192.0, 25000.0, 47350.0, 86000.0])
     z = np.concatenate([z, [_geometric(h) for h in LAYER_BOUNDARIES]]).reshape(3, 5)
     vector = isa(z)
@@ -272,15 +277,20 @@ def test_vectorised_equals_scalar():
         assert isinstance(values, np.ndarray), field
         assert values.shape == z.shape, field
         scalar = np.array([getattr(isa(float(zi)), field) for zi in z.ravel()]).reshape(z.shape)
-        np.testing.assert_allclose(values, scalar, rtol=1e-13, atol=0.0, err_msg=field)
+        np.testing.assert_allclose(values, scalar, rtol=1e-14, atol=0.0, err_msg=field)
 
 
 @pytest.mark.parametrize("h_boundary", LAYER_BOUNDARIES)
 def test_continuous_at_layer_boundaries(h_boundary):
+    """1 mm' either side of a layer boundary. T and p are continuous, so across those 2 mm' they change only as
+    the atmosphere does: T by at most the steepest lapse rate, 6.5 K/km x 2 mm = 1.3e-5 K (measured 6.5e-6 K at
+    11 km, where only the layer below has a lapse, 1.0e-6 to 4.8e-6 K at the others), and p by the hydrostatic
+    g0 dH/(R T) = 2.5e-7 to 3.2e-7 (each measured change equals it to 5e-14; the largest, 3.18e-7, at 71 km
+    where T = 214.65 K is lowest). A step in a layer's base values above ~1e-5 K or 3e-8 of p would fail."""
     below = isa(_geometric(h_boundary - 1e-3))
     above = isa(_geometric(h_boundary + 1e-3))
-    assert abs(above.temperature - below.temperature) < 1e-4
-    assert abs(above.pressure / below.pressure - 1.0) < 1e-6
+    assert abs(above.temperature - below.temperature) < 1.5e-5
+    assert abs(above.pressure / below.pressure - 1.0) < 3.5e-7
 
 
 def test_pressure_and_density_strictly_decreasing():

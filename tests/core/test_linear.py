@@ -41,12 +41,18 @@ def test_747_ixz_changes_sign_body_to_stability():
     st.floats(-1.2, 1.2),
 )
 def test_inertia_rotation_round_trip_and_invariants(Ixx, Izz, frac, eps):
+    """Turning the axes by eps and back returns the inertias; the trace and the determinant do not change. All
+    three are exact, so the tolerances are round-off: that of C I C^T (a few products and sums per entry, each
+    rounded relative to the largest entry, about Ixx + Izz), not of each entry, since a small Ixx beside a large
+    Izz carries Izz's round-off. Measured at worst over 2e5 random draws of this domain (its corners included):
+    round trip 8.8e-16 (Ixx + Izz), trace 6.6e-16 relative, determinant 1.9e-16 (Ixx + Izz)^2 (3e-11 of a small
+    determinant itself). Asserted: 1e-14 of those scales, 10 to 50 times the measured."""
     Ixz = frac * math.sqrt(Ixx * Izz)
     a = linear.rotate_inertia(Ixx, Izz, Ixz, eps)
     back = linear.rotate_inertia(*a, -eps)
-    assert back == pytest.approx((Ixx, Izz, Ixz), rel=1e-9, abs=1e-9 * (Ixx + Izz))
-    assert a[0] + a[1] == pytest.approx(Ixx + Izz, rel=1e-12)  # trace is invariant
-    assert a[0] * a[1] - a[2] ** 2 == pytest.approx(Ixx * Izz - Ixz**2, rel=1e-6, abs=1e-6 * (Ixx + Izz) ** 2)
+    assert back == pytest.approx((Ixx, Izz, Ixz), rel=1e-14, abs=1e-14 * (Ixx + Izz))
+    assert a[0] + a[1] == pytest.approx(Ixx + Izz, rel=1e-14)  # trace is invariant
+    assert a[0] * a[1] - a[2] ** 2 == pytest.approx(Ixx * Izz - Ixz**2, rel=1e-14, abs=1e-14 * (Ixx + Izz) ** 2)
 
 
 # --- Etkin & Reid eq. (4.9,18) in closed form ---------------------------------------------------------------
@@ -89,15 +95,17 @@ def test_climbing_flight_gravity_terms():
 # --- body axes: W0 terms and phi' = p + r tan(theta0) ---------------------------------------------------------
 def test_body_axis_747_has_w0_terms_and_tan_theta0():
     """CR-2144 747 in body axes, alpha0 = theta0 = 4.6 deg, V = 774 ft/s: u' has -W0 q (Kroo 3.4.2), v' has
-    +W0 p and -U0 r, and phi' = p + r tan(theta0) (Kroo 3.1.2 linearised)."""
+    +W0 p and -U0 r, and phi' = p + r tan(theta0) (Kroo 3.1.2 linearised). With X_q = Y_p = Y_r = 0 each entry is
+    that product alone, exactly: measured equal to the bit; rel 1e-14 (about 45 ulp) allows a few roundings in
+    another order (e.g. (m W0)/m), which is all a correct matrix can differ by."""
     ac = load_aircraft("aircraft/747-cr2144.yaml")
     lon, lat = (s.A for s in linear_systems(ac))
     a = math.radians(4.6)
     V = 774 * FT
-    assert lon[0, 2] == pytest.approx(-V * math.sin(a), rel=1e-12)  # X_q = 0
-    assert lat[0, 1] == pytest.approx(V * math.sin(a), rel=1e-12)  # Y_p = 0
-    assert lat[0, 2] == pytest.approx(-V * math.cos(a), rel=1e-12)  # Y_r = 0
-    assert lat[3, 2] == pytest.approx(math.tan(a), rel=1e-12)
+    assert lon[0, 2] == pytest.approx(-V * math.sin(a), rel=1e-14)  # X_q = 0
+    assert lat[0, 1] == pytest.approx(V * math.sin(a), rel=1e-14)  # Y_p = 0
+    assert lat[0, 2] == pytest.approx(-V * math.cos(a), rel=1e-14)  # Y_r = 0
+    assert lat[3, 2] == pytest.approx(math.tan(a), rel=1e-14)
 
 
 def test_dropping_r_tan_theta0_moves_the_747_spiral_by_a_third():
@@ -126,15 +134,17 @@ def test_primed_derivatives_are_not_coupled_again():
 def test_unprimed_derivatives_get_the_ixz_coupling():
     """Unprimed L, N (per inertia): p' = (L + (Ixz/Ixx) N)/(1 - Ixz^2/(Ixx Izz)) with L, N per unit inertia
     multiplied out: p' = (Izz L + Ixz N)/(Ixx Izz - Ixz^2) (Stengel, MAE 331 lecture 12 "Linearized
-    Lateral-Directional Equations of Motion", 2012, the p-dot equation). Checked against that closed form."""
+    Lateral-Directional Equations of Motion", 2012, the p-dot equation). Checked against that closed form. The
+    two forms are equal exactly (multiply out the 1/Ixx, 1/Izz); the matrix computes it another way, so what is
+    left is round-off of about ten operations: measured 0 and 1.7e-16 relative; rel 1e-14 is ~60 times that."""
     L_p, N_p, Ixx, Izz, Ixz, m, V = -0.465, -0.0316, 2.5e7, 6.7e7, 1.3e6, 2.9e5, 235.9
     d = derivatives.from_concise(
         {"L_p": L_p, "N_p": N_p}, m=m, Iyy=1.0, Ixx=Ixx, Izz=Izz, Ixz=Ixz, V=V, primed=False
     )
     A = linear.lateral_matrix(d, m, Ixx, Izz, Ixz, V, 0.0, 0.0, 9.81)
     det = 1 - Ixz**2 / (Ixx * Izz)
-    assert A[1, 1] == pytest.approx((L_p + Ixz / Ixx * N_p) / det, rel=1e-12)
-    assert A[2, 1] == pytest.approx((N_p + Ixz / Izz * L_p) / det, rel=1e-12)
+    assert A[1, 1] == pytest.approx((L_p + Ixz / Ixx * N_p) / det, rel=1e-14)
+    assert A[2, 1] == pytest.approx((N_p + Ixz / Izz * L_p) / det, rel=1e-14)
 
 
 # --- derivative forms --------------------------------------------------------------------------------------
@@ -210,9 +220,14 @@ def test_eigenvalues_do_not_depend_on_the_axes(values, alpha0, gamma0):
 
 
 def test_derivative_rotation_round_trip():
+    """Rotating the derivatives by 0.3 rad and back returns them: exact but for round-off, which in C J C^T is
+    relative to the largest entry of each 2x2 group (X_u = -1.9e3 is rotated with Z_w = -9.0e4: 47 times larger,
+    so a few eps x 47, ~2e-14 of X_u at worst). Measured: 4.2e-16 relative at worst (Z_u); rel 1e-12 covers the
+    worst group. No entry is zero, so no abs term is needed (the abs 1e-6 it had was looser than rel 1e-12 for
+    every entry below 1e6)."""
     d = {"X_u": -1.9e3, "X_w": 4.0e3, "Z_u": -2.6e4, "Z_w": -9.0e4, "Z_q": -4.5e5, "Z_wdot": 1.9e3,
          "M_u": 1.6e4, "M_w": -1.6e5, "M_q": -1.5e7, "M_wdot": -1.7e4, "Y_v": -1.6e4, "L_v": -3.1e5,
          "L_p": -1.1e7, "L_r": 9.9e6, "N_v": 2.1e5, "N_p": -1.3e6, "N_r": -8.9e6}  # fmt: skip
     back = linear.rotate_derivatives(linear.rotate_derivatives(d, 0.3), -0.3)
     for k, v in d.items():
-        assert back[k] == pytest.approx(v, rel=1e-12, abs=1e-6)
+        assert back[k] == pytest.approx(v, rel=1e-12)

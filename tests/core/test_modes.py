@@ -121,7 +121,9 @@ def test_directional_divergence_is_not_a_dutch_roll_oscillation(b747):
 def test_extra_states_get_their_own_names(b747):
     """A 5-state lateral model with heading psi (psi' = r sec(theta0)) has a zero root that only psi takes part
     in: 'heading'; a longitudinal model with height h (h' = V (theta - w/V)) and range x has 'height' and
-    'position' roots. The textbook modes keep their names and values."""
+    'position' roots. The textbook modes keep their names and values: psi, h and x feed nothing back (their
+    columns are zero), so the 4x4 roots are roots of the larger matrix exactly; the eigen-solver's round-off is
+    what remains, measured 5e-16 relative on the phugoid, asserted rel 1e-13."""
     lat = _lat(b747).A
     A5 = np.zeros((5, 5))
     A5[:4, :4] = lat
@@ -141,18 +143,21 @@ def test_extra_states_get_their_own_names(b747):
     )
     found6 = names(lon6)
     assert set(found6) == {"short_period", "phugoid", "height", "position"}
-    assert found6["phugoid"].eigenvalue == pytest.approx(names(_long(b747))["phugoid"].eigenvalue)
+    assert found6["phugoid"].eigenvalue == pytest.approx(names(_long(b747))["phugoid"].eigenvalue, rel=1e-13)
 
 
 @settings(max_examples=50, deadline=None)
 @given(st.lists(st.floats(1e-3, 1e3), min_size=4, max_size=4))
 def test_units_of_the_states_do_not_decide_the_names(scales):
     """Rescaling the states (ft for m, deg for rad, any factor) is a similarity transform: same eigenvalues and
-    the same names, because participation factors are scale-invariant."""
+    the same names, because participation factors are scale-invariant. The eigenvalues are equal exactly, so the
+    tolerance is the eigen-solver's round-off on matrices whose entries now span up to 1e12 in ratio: measured
+    2.5e-14 relative and 2.8e-15 1/s absolute at worst over 3000 random scalings (the 1e-3/1e3 corners included);
+    rel 1e-12 and abs 1e-13 1/s (the abs for the small spiral root, 0.0073 1/s) are about 40 times those."""
     for system in linear_systems(load_aircraft("aircraft/747-cr2144.yaml")):
         D = np.diag(scales)
         scaled = System(system.motion, system.states, system.labels, D @ system.A @ np.linalg.inv(D))
         a, b = names(system), names(scaled)
         assert set(a) == set(b)
         for n in a:
-            assert b[n].eigenvalue == pytest.approx(a[n].eigenvalue, rel=1e-8, abs=1e-12)
+            assert b[n].eigenvalue == pytest.approx(a[n].eigenvalue, rel=1e-12, abs=1e-13)

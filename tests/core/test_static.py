@@ -21,8 +21,10 @@ def test_datcom_check_values(A, sweep_deg, mach, expected):
 
 
 def test_datcom_tends_to_2pi_for_a_long_unswept_wing():
-    """Lifting-line limit: CL_alpha -> 2 pi eta as A -> infinity (formulas.md Sec. 4 with eta = 0.97)."""
-    assert static.datcom_lift_slope(1e6, 0.0, 0.0) == pytest.approx(2 * math.pi * 0.97, rel=1e-4)
+    """Lifting-line limit: CL_alpha -> 2 pi eta as A -> infinity (formulas.md Sec. 4 with eta = 0.97). At finite A
+    the formula is 2 pi eta (1 - 2 eta/A + ...): at A = 1e6 it is 1.94e-6 below the limit (measured 1.93999e-6),
+    so rel 1e-5, five times that gap; an eta off by 1e-5 would fail."""
+    assert static.datcom_lift_slope(1e6, 0.0, 0.0) == pytest.approx(2 * math.pi * 0.97, rel=1e-5)
 
 
 def test_elliptic_downwash_check_value():
@@ -32,10 +34,13 @@ def test_elliptic_downwash_check_value():
 
 
 def test_kf_table_interpolates_and_refuses_to_extrapolate():
-    """Kroo 3.5.3's table: 0.3 -> 0.344, 0.4 -> 0.487 (so 0.35 -> 0.4155 linearly), outside 0.1-0.7 refused."""
+    """Kroo 3.5.3's table (formulas.md Sec. 8, "K_f table", from S0): 0.3 -> 0.344, 0.4 -> 0.487 (so 0.35 ->
+    0.4155 linearly), 0.7 -> 1.146 (its last column), outside 0.1-0.7 refused. Measured: a node returns its entry
+    exactly and the midpoint is 5.6e-17 from 0.4155; pytest's default rel 1e-6 is far below the 0.001 steps of
+    the 3-decimal entries, so a wrong entry or a wrong node cannot pass."""
     assert static.gilruth_kf(0.3) == pytest.approx(0.344)
     assert static.gilruth_kf(0.35) == pytest.approx((0.344 + 0.487) / 2)
-    assert static.gilruth_kf(0.7) == pytest.approx(1.146)
+    assert static.gilruth_kf(0.7) == pytest.approx(1.146)  # formulas.md Sec. 8 K_f table: p = 0.7
     for p in (0.05, 0.75):
         with pytest.raises(ValueError, match="outside the K_f table"):
             static.gilruth_kf(p)
@@ -75,18 +80,24 @@ def test_at_the_neutral_point_the_airplane_is_neutral():
 
 def test_kroo_approximation_differs_by_the_ratio_of_lift_slopes():
     """Kroo 3.5.3's wing-CL form is dCm/dCL_w = Cm_alpha / CL_a,w, the exact one Cm_alpha / CL_a (whole airplane):
-    without nacelle terms the two margins differ exactly by the factor CL_a / CL_a,w ("very nearly the same")."""
+    without nacelle terms the two margins differ exactly by the factor CL_a / CL_a,w ("very nearly the same").
+    That factor is 1 + eta_h (S_h/S) CL_a,h0 (1 - deda)/CL_a,w: measured 1.123 (0.9 x 0.258 x 4.02 x 0.666/5.06).
+    A lifting tail makes it exceed 1, and downwash (deda >= 0) keeps it below the no-downwash value 1.185 for this
+    tail, hence the bounds (1, 1.2)."""
     s = static.static_stability(config(nacelles=()))
     assert s.kroo_static_margin == pytest.approx(s.static_margin * s.cla / s.cla_w, rel=1e-12)
-    assert 1 < s.cla / s.cla_w < 1.3
+    assert 1 < s.cla / s.cla_w < 1.2
 
 
 def test_wing_alone_has_its_neutral_point_at_its_aerodynamic_centre():
-    """Kroo 3.5.1: for a wing alone dCm/dCL = -x/c with x from the a.c. to the c.g."""
+    """Kroo 3.5.1: for a wing alone dCm/dCL = -x/c with x from the a.c. to the c.g. The 1e-15 tail slope moves
+    the neutral point by 8e-16 m, below round-off at 16 m (an ulp is 3.6e-15 m). Measured: the neutral point is
+    16 m exactly, dCm/dCL 1.7e-15 relative off; x_cg - x_w = 16.3 - 16.0 m cancels 54-fold, so one rounding there
+    is ~1.2e-14 of it. Asserted: 1e-13 m (about 30 ulp) and rel 1e-13."""
     cfg = config(cla_h_given=1e-15, fuselage=None, nacelles=())
     s = static.static_stability(cfg)
-    assert s.neutral_point == pytest.approx(cfg.x_w, abs=1e-9)
-    assert s.dcm_dcl == pytest.approx((cfg.x_cg - cfg.x_w) / cfg.c, rel=1e-9)
+    assert s.neutral_point == pytest.approx(cfg.x_w, abs=1e-13)
+    assert s.dcm_dcl == pytest.approx((cfg.x_cg - cfg.x_w) / cfg.c, rel=1e-13)
 
 
 def test_trim_gives_zero_pitching_moment_recomputed_from_kroo_equation():
@@ -118,12 +129,15 @@ def test_trim_beyond_cl_max_is_refused():
 
 
 def test_forward_cg_limit_trims_exactly_at_the_incidence_limit():
-    """At the forward limit the airplane trims with the tail at its nose-up limit, and no further forward."""
+    """At the forward limit the airplane trims with the tail at its nose-up limit, and no further forward. Cm at
+    the limit setting is affine in x_cg, so the limit's secant step is exact but for round-off: measured 6e-17 rad
+    here and 5.8e-16 rad at worst over 50 CL x 11 starting c.g.; asserted 1e-14 rad (0.05 m further forward
+    needs 3.3e-3 rad more)."""
     cfg = config()
     CL = 0.9
     x_fwd = trim.forward_cg_limit(cfg, CL)
     t = trim.trim(cfg._replace(x_cg=x_fwd), CL, q_bar=1.0)
-    assert t.tail_incidence == pytest.approx(cfg.i_h_limits[0], abs=1e-9)
+    assert t.tail_incidence == pytest.approx(cfg.i_h_limits[0], abs=1e-14)
     with pytest.raises(trim.NoTrim):
         trim.trim(cfg._replace(x_cg=x_fwd - 0.05), CL, q_bar=1.0)
 
@@ -131,7 +145,9 @@ def test_forward_cg_limit_trims_exactly_at_the_incidence_limit():
 def test_elevator_trim_matches_cramers_rule():
     """With airplane-level CL_de, Cm_de (per rad): CL = CL_0 + CL_a alpha + CL_de de and 0 = Cm_0 + Cm_a alpha +
     Cm_de de, where CL_a, Cm_a are the static figures and CL_0, Cm_0 the tail's lift at alpha = 0 (its incidence
-    relative to the wing zero-lift line) and the moments about the c.g. Solved here by Cramer's rule."""
+    relative to the wing zero-lift line) and the moments about the c.g. Solved here by Cramer's rule. The same
+    well-conditioned 2x2 system (condition number 5) solved two ways, so round-off only: measured 1.1e-16 for
+    alpha and 5.6e-15 for the elevator, a small difference (0.011 rad) of larger terms; asserted rel 1e-13."""
     cfg = config(nacelles=())
     CL, CL_de, Cm_de = 0.5, 0.4, -1.3
     s = static.static_stability(cfg)
@@ -142,7 +158,7 @@ def test_elevator_trim_matches_cramers_rule():
     alpha = ((CL - CL0) * Cm_de - CL_de * (-Cm0)) / det
     de = (s.cla * (-Cm0) - s.cm_alpha * (CL - CL0)) / det
     t = trim.trim(cfg, CL, q_bar=1.0, elevator=(CL_de, Cm_de, (None, None)))
-    assert t.alpha == pytest.approx(alpha, rel=1e-9) and t.elevator == pytest.approx(de, rel=1e-9)
+    assert t.alpha == pytest.approx(alpha, rel=1e-13) and t.elevator == pytest.approx(de, rel=1e-13)
     assert t.Cm == pytest.approx(0.0, abs=1e-12) and t.tail_incidence == cfg.i_h
 
 

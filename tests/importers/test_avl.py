@@ -233,17 +233,20 @@ def test_parallel_axis_totals_and_body_axes():
 def test_supergee_sample_matches_avl_doc_run_listing():
     """avl_doc.txt, "Run Case File Contents", lists what AVL computed from the SuperGee .mass sample:
     mass 0.231 kg, X_cg 2.95775, Z_cg 0.609524 Lunit, Ixx 0.165803E-01, Iyy 0.113692E-01,
-    Izz 0.278108E-01, Izx -0.362168E-03 kg-m^2 (Izx is AVL's tensor element, -Ixz)."""
+    Izz 0.278108E-01, Izx -0.362168E-03 kg-m^2 (Izx is AVL's tensor element, -Ixz).
+    The listing prints 6 figures; each value is asserted to half a unit in its last printed figure (measured
+    within: x_cg 1.1e-6, z_cg 1.9e-7, Ixx, Iyy, Izz 3.0e-8 to 3.5e-8, Izx 3.7e-10 away). The rows' masses are
+    whole grams (Munit 1 g), so the total is 0.231 kg but for round-off: measured equal, rel 1e-12."""
     m = parse_mass(text("supergee.mass"))
-    assert m["mass"] == pytest.approx(0.231, rel=1e-9)
+    assert m["mass"] == pytest.approx(0.231, rel=1e-12)
     assert m["cg_lunit"][0] == pytest.approx(2.95775, abs=5e-6)
     assert m["cg_lunit"][2] == pytest.approx(0.609524, abs=5e-7)
     i = m["inertia"]
-    assert i["Ixx"] == pytest.approx(0.165803e-01, rel=1e-5)
-    assert i["Iyy"] == pytest.approx(0.113692e-01, rel=1e-5)
-    assert i["Izz"] == pytest.approx(0.278108e-01, rel=1e-5)
-    assert -i["Ixz"] == pytest.approx(-0.362168e-03, rel=1e-5)
-    assert m["inertia_body"]["Ixz"] == pytest.approx(+0.362168e-03, rel=1e-5)
+    assert i["Ixx"] == pytest.approx(0.165803e-01, abs=5e-8)
+    assert i["Iyy"] == pytest.approx(0.113692e-01, abs=5e-8)
+    assert i["Izz"] == pytest.approx(0.278108e-01, abs=5e-8)
+    assert -i["Ixz"] == pytest.approx(-0.362168e-03, abs=5e-10)
+    assert m["inertia_body"]["Ixz"] == pytest.approx(+0.362168e-03, abs=5e-10)
 
 
 def test_vtol_mass_matches_its_run_file():

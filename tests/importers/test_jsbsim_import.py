@@ -59,6 +59,8 @@ def test_hand_made_model_writes_a_file_stabcli_loads(tmp_path):
     assert ac.state_space.states == ("V", "alpha", "theta", "q", "rpm0")
     s = np.array([0.3048, 1.0, 1.0, 1.0, math.pi / 30.0])  # ft/s -> m/s, rev/min -> rad/s
     expected = np.array(SMALL["A"]) * s[:, None] / s[None, :]
+    # one unit factor in, one out: at most two or three roundings per entry; measured equal to the bit. rtol 1e-14
+    # (about 45 ulp) allows the factors to be applied in another order; zeros stay exactly zero, so atol 0
     np.testing.assert_allclose(ac.state_space.A, expected, rtol=1e-14, atol=0)
     assert ac.flight.speed == pytest.approx(778.5136889880533 * 0.3048)
     assert ac.flight.altitude == pytest.approx(35000.0 * 0.3048)
@@ -160,7 +162,11 @@ def test_imported_matrix_is_the_fixtures(imported):
     line = next(x for x in text.splitlines() if x.startswith("# States and units exactly as JSBSim reports"))
     assert list(zip(model["states"], model["units"], strict=True)) == re.findall(r"(\w+) \[([^\]]+)\]", line)
     A, expected = np.array(model["A"]), np.array(data["state_space"]["A"])
-    # 1e-6 relative to each entry or, for the finite-difference noise entries (1e-17 beside 1e2), to its row
+    # 1e-6 relative to each entry or, for the finite-difference noise entries (1e-17 beside 1e2), to its row.
+    # Measured: equal to the bit here, with the jsbsim 1.3.3 wheel that made the fixtures. Not asserted exactly
+    # because the trim stops wherever JSBSim's iteration first meets its tolerances and the 4-point differences
+    # (step 1e-4) divide the model's rounding by the step, so another build or libm moves the later figures; 1e-6
+    # is that allowance (reasoned, not measured: only this build is at hand)
     scale = np.abs(expected) + np.abs(expected).max(axis=1, keepdims=True)
     assert np.all(np.abs(A - expected) <= 1e-6 * scale)
 
@@ -170,13 +176,24 @@ def test_imported_trim_is_the_fixtures(imported):
     with open(fixture, encoding="utf-8") as f:
         flight = yaml.safe_load(f)["flight"]
     trim = model["trim"]
+    # measured equal to the bit (same jsbsim 1.3.3 build as the fixtures); rel 1e-6 for another build, as above
     assert trim["speed_fps"] == pytest.approx(flight["speed"], rel=1e-6)
     assert trim["altitude_ft"] == pytest.approx(flight["altitude"], rel=1e-6)
     assert trim["alpha_deg"] == pytest.approx(flight["alpha_deg"], rel=1e-6)
+    # theta = alpha + gamma holds wings level only; for gamma = 0 the trim sets theta to alpha (within 1e-6 deg)
+    # and banks slightly (measured phi -0.18 deg c172x, -0.15 deg B747), so gamma = alpha (1 - cos phi) plus a
+    # sideslip term: measured gamma +6.4e-6 and +1.1e-5 deg (equal to the full kinematic relation to 4e-15 deg),
+    # theta - alpha - gamma -6.4e-6 and -9.6e-6 deg. With |phi| < 1 deg as allowed below and alpha up to 6.5 deg
+    # this stays under 1e-3 deg. phi itself: the trim balances each aircraft's own small lateral asymmetries, so
+    # 1 deg (five times the measured) says "wings level" without depending on JSBSim's aircraft data
     assert trim["theta_deg"] == pytest.approx(trim["alpha_deg"] + trim["gamma_deg"], abs=1e-3)
     assert abs(trim["gamma_deg"]) < 1e-3 and abs(trim["phi_deg"]) < 1.0
     assert 0 < trim["throttle"] <= 1
-    assert all(abs(r) < 1e-3 for r in trim["residuals"].values())
+    # JSBSim FGTrim's own default tolerances for a full trim: 1e-3 ft/s^2 (udot, vdot, wdot), 1e-4 rad/s^2 (pdot,
+    # qdot, rdot); measured at most 1.4e-4 ft/s^2 (B747 wdot) and 1.6e-6 rad/s^2 (c172x pdot)
+    tolerance = {"udot": 1e-3, "vdot": 1e-3, "wdot": 1e-3, "pdot": 1e-4, "qdot": 1e-4, "rdot": 1e-4}
+    assert set(trim["residuals"]) == set(tolerance)
+    assert all(abs(r) < tolerance[axis] for axis, r in trim["residuals"].items())
 
 
 def test_imported_header_records_how(imported, jsbsim):

@@ -56,7 +56,10 @@ def test_every_root_of_a_jsbsim_model_is_named(file):
 
 def test_numerical_double_zero_is_not_an_oscillation():
     """In the 747 model Psi and Longitude form a near-Jordan block whose double zero rounding splits into a
-    ~1e-8 complex pair; it must come out as two zero roots, not as an oscillation with a period of years."""
+    ~1e-8 complex pair; it must come out as two zero roots, not as an oscillation with a period of years.
+    Measured |s|: 1.04e-8 for that pair and 1.16e-7 for the third zero root; the smallest real root is the
+    height mode's 0.0171 1/s. The count threshold 2e-7 sits just above the third zero root (it cannot be lower)
+    and five orders of magnitude below the height mode."""
     result = modes(load_aircraft("tests/data/jsbsim-b747-linear.yaml"))
     zeros = [m for m in result.modes if m.omega_n == 0]
     assert len(zeros) == 3 and all(m.period is None for m in zeros)

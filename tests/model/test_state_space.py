@@ -28,7 +28,10 @@ def _by_name(file):
 
 def test_coupled_eight_state_model_names_all_five_modes(tmp_path):
     """The 747's longitudinal and lateral matrices as one 8-state model, states in a shuffled order with
-    JSBSim-style capitalised names: the same five modes with the same roots as `aero:` gives."""
+    JSBSim-style capitalised names: the same five modes with the same roots as `aero:` gives. The permutation and
+    the YAML round trip are exact (repr of each float), so the 8x8 eigen-solution's round-off is all that differs:
+    measured 9.7e-15 relative at worst (the spiral, 0.0073 1/s, the smallest root beside entries up to 236),
+    1e-16 to 1e-15 for the others; rel 1e-12 is about 100 times the worst."""
     lon, lat = (s.A for s in linear_systems(load_aircraft("aircraft/747.yaml")))
     A = np.zeros((8, 8))
     A[:4, :4], A[4:, 4:] = lon, lat
@@ -39,12 +42,14 @@ def test_coupled_eight_state_model_names_all_five_modes(tmp_path):
     got, want = _by_name(path), _by_name("aircraft/747.yaml")
     assert set(got) == set(want)
     for n in want:
-        assert got[n] == pytest.approx(want[n], rel=1e-9)
+        assert got[n] == pytest.approx(want[n], rel=1e-12)
 
 
 def test_state_units_are_converted(tmp_path):
     """alpha and q given in degrees, speed in ft/s (imperial file): a similarity transform, so the roots and names
-    are unchanged; the shapes come out in SI."""
+    are unchanged; the shapes come out in SI. Each entry is multiplied by unit factors and divided back (a few
+    roundings): measured 1.4e-16 relative at worst, so rtol 1e-14; a zero entry stays exactly zero (0 times a
+    factor), so atol 0."""
     ac = load_aircraft("aircraft/747.yaml")
     lon = linear_systems(ac)[0].A
     V = ac.flight.speed
@@ -54,7 +59,7 @@ def test_state_units_are_converted(tmp_path):
     path = _write(tmp_path, ["V", "alpha", "q", "theta"], D @ A_si @ np.linalg.inv(D),
                   units={"alpha": "deg", "q": "deg/s"}, file_units="imperial")  # fmt: skip
     got = load_aircraft(path).state_space.A
-    np.testing.assert_allclose(got, A_si, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(got, A_si, rtol=1e-14, atol=0.0)
     assert set(_by_name(path)) == {"short_period", "phugoid"}
 
 
@@ -67,7 +72,9 @@ def test_capital_v_is_airspeed_and_small_v_is_side_velocity(tmp_path):
 
 def test_nelson_per_alpha_derivatives_equal_per_w(tmp_path):
     """Nelson (1998) tabulates Z_alpha = u0 Z_w, M_alpha = u0 M_w, M_alphadot = u0 M_wdot (stability axes): the
-    Navion written that way gives the same roots as aircraft/navion.yaml (rel 1e-9)."""
+    Navion written that way gives the same roots as aircraft/navion.yaml. The values times u0 are written in full
+    (repr) and divided back by u0 on reading, so only round-off differs: measured 1.1e-15 relative at worst (the
+    phugoid); rel 1e-13, about 100 times that."""
     text = Path("aircraft/navion.yaml").read_text(encoding="utf-8")
     u0 = 176.0  # ft/s, the file's speed
     for key, value in (("Z_w", -2.0244), ("M_w", -0.04997), ("M_wdot", -0.005165)):
@@ -80,4 +87,4 @@ def test_nelson_per_alpha_derivatives_equal_per_w(tmp_path):
     a, b = _by_name("aircraft/navion.yaml"), _by_name(str(f))
     assert set(a) == set(b)
     for name in a:
-        assert b[name] == pytest.approx(a[name], rel=1e-9)
+        assert b[name] == pytest.approx(a[name], rel=1e-13)

@@ -80,7 +80,10 @@ def _to_imperial(doc: dict) -> dict:
 @given(st.floats(0.5, 2.0), st.floats(0.5, 2.0), st.floats(0.7, 1.4), st.floats(0.5, 2.0))
 def test_si_and_imperial_files_give_the_same_modes(tmp_path, k_mass, k_inertia, k_speed, k_deriv):
     """Unit round trip at the file level: an aircraft (the 747 with its mass, inertias, speed and derivatives
-    scaled at random) written in SI and in imperial units gives the same roots (rel 1e-9)."""
+    scaled at random) written in SI and in imperial units gives the same roots. Both directions use the same exact
+    ft and lbf, so only round-off differs (each input converted by a few roundings, then the eigen-solution):
+    measured 3.4e-14 relative at worst over 200 draws (the corners included), on the small spiral root; rel 1e-12
+    is about 30 times that."""
     doc = load_yaml("aircraft/747.yaml").data  # our reader: 0.247e8 is a number (plain YAML 1.1: text)
     doc.pop("geometry")  # static-stability data: not what this checks
     doc["mass"]["weight"] *= k_mass
@@ -96,4 +99,4 @@ def test_si_and_imperial_files_give_the_same_modes(tmp_path, k_mass, k_inertia, 
     b = {m.name: m.eigenvalue for m in modes(load_aircraft(str(imperial))).modes}
     assert set(a) == set(b)
     for n in a:
-        assert b[n] == pytest.approx(a[n], rel=1e-9)
+        assert b[n] == pytest.approx(a[n], rel=1e-12)
