@@ -86,6 +86,10 @@ COEFFICIENTS = (
     "CY_beta", "Cl_beta", "Cn_beta", "CY_p", "Cl_p", "Cn_p", "CY_r", "Cl_r", "Cn_r",
     "CL_de", "CD_de", "Cm_de", "CY_dr", "Cl_da", "Cn_da", "Cl_dr", "Cn_dr",
 )  # fmt: skip
+# their positions, named for the kernel (numba takes module-level integers as constants)
+(_CL0, _CD0, _CLa, _CDa, _Cma, _CLu, _CDu, _Cmu, _CLq, _CDq, _Cmq, _CLad, _CDad, _Cmad,
+ _CYb, _Clb, _Cnb, _CYp, _Clp, _Cnp, _CYr, _Clr, _Cnr,
+ _CLde, _CDde, _Cmde, _CYdr, _Clda, _Cnda, _Cldr, _Cndr) = range(len(COEFFICIENTS))  # fmt: skip
 _SINGULAR, _NO_AIRSPEED = 1, 2  # the codes ``_rhs`` returns where it cannot give dx/dt
 # positions in the packed parameter vector (``Params.packed``)
 _M, _G, _RHO, _S, _B, _C, _V0, _AX, _KQ, _TX, _TZ, _I, _IINV = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 20
@@ -156,7 +160,7 @@ def make_params(
         raise ValueError(f"not coefficients of the model: {sorted(unknown)}")
     K = np.array([float(coefficients.get(k, 0.0)) for k in COEFFICIENTS])
     inertia = np.array([[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]], dtype=float)
-    thrust = 0.5 * rho * V**2 * S * K[1] + m * g * math.sin(gamma0)
+    thrust = 0.5 * rho * V**2 * S * K[_CD0] + m * g * math.sin(gamma0)
     packed = np.concatenate(
         [
             [m, g, rho, S, b, c, V, alpha_x, quaternion_gain, math.cos(alpha_x), math.sin(alpha_x)],
@@ -296,19 +300,19 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):
     da, du = a - P[_AX], (V - P[_V0]) / P[_V0]
     ph, qh, rh = (p * ca + r * sa) * b / (2 * V), q * c / (2 * V), (-p * sa + r * ca) * b / (2 * V)
     de, dail, drud, T = uc[0], uc[1], uc[2], uc[3]
-    CL = K[0] + K[2] * da + K[5] * du + K[8] * qh + K[23] * de
-    CD = K[1] + K[3] * da + K[6] * du + K[9] * qh + K[24] * de
-    Cm = K[4] * da + K[7] * du + K[10] * qh + K[25] * de
-    CY = K[14] * beta + K[17] * ph + K[20] * rh + K[26] * drud
-    Cl = K[15] * beta + K[18] * ph + K[21] * rh + K[27] * dail + K[29] * drud
-    Cn = K[16] * beta + K[19] * ph + K[22] * rh + K[28] * dail + K[30] * drud
+    CL = K[_CL0] + K[_CLa] * da + K[_CLu] * du + K[_CLq] * qh + K[_CLde] * de
+    CD = K[_CD0] + K[_CDa] * da + K[_CDu] * du + K[_CDq] * qh + K[_CDde] * de
+    Cm = K[_Cma] * da + K[_Cmu] * du + K[_Cmq] * qh + K[_Cmde] * de
+    CY = K[_CYb] * beta + K[_CYp] * ph + K[_CYr] * rh + K[_CYdr] * drud
+    Cl = K[_Clb] * beta + K[_Clp] * ph + K[_Clr] * rh + K[_Clda] * dail + K[_Cldr] * drud
+    Cn = K[_Cnb] * beta + K[_Cnp] * ph + K[_Cnr] * rh + K[_Cnda] * dail + K[_Cndr] * drud
     # forces: everything but the alpha-dot terms, which are per (u', w'): alphadot = au u' + aw w'
     RX = qS * (-CD * ca + CL * sa) + T * P[_TX] + m * (g * gx - (q * w - r * v))
     RY = qS * CY + m * (g * gy - (r * u - p * w))
     RZ = qS * (-CD * sa - CL * ca) + T * P[_TZ] + m * (g * gz - (p * v - q * u))
     kad = qS * c / (2 * V)  # per alphadot
-    Xad = kad * (-K[12] * ca + K[11] * sa)
-    Zad = kad * (-K[12] * sa - K[11] * ca)
+    Xad = kad * (-K[_CDad] * ca + K[_CLad] * sa)
+    Zad = kad * (-K[_CDad] * sa - K[_CLad] * ca)
     au, aw = -w / uw2, u / uw2
     e00, e01, e10, e11 = m - Xad * au, -Xad * aw, -Zad * au, m - Zad * aw
     det = e00 * e11 - e01 * e10
@@ -323,7 +327,7 @@ def _rhs(x, uc, K, P, quat, min_cos, dx):
     hy = I[3] * p + I[4] * q + I[5] * r
     hz = I[6] * p + I[7] * q + I[8] * r
     Mx = Ls * ca - Ns * sa - (q * hz - r * hy)
-    My = qS * c * (Cm + K[13] * alphadot * c / (2 * V)) - (r * hx - p * hz)
+    My = qS * c * (Cm + K[_Cmad] * alphadot * c / (2 * V)) - (r * hx - p * hz)
     Mz = Ls * sa + Ns * ca - (p * hy - q * hx)
     J = P[_IINV : _IINV + 9]
     dx[3] = J[0] * Mx + J[1] * My + J[2] * Mz

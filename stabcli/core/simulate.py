@@ -14,7 +14,7 @@ import numpy as np
 
 from . import dynamics
 
-CONTROLS = ("elevator", "aileron", "rudder")
+CONTROLS = dynamics.CONTROLS[:3]  # the deflections; the fourth control is the thrust
 
 
 class Input(NamedTuple):
