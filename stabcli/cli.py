@@ -589,9 +589,9 @@ def import_avl(
 ):
     """AVL ST output (and its .mass file) to a stabcli aircraft file; the conversions are recorded in it."""
     from .importers import avl
+    from .model.yamlload import read_text
 
     _refuse_existing(force, output)
-    from .model.yamlload import read_text
 
     def text(path: Path) -> str:
         return _input_errors(read_text, str(path))

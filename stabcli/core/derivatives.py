@@ -86,8 +86,9 @@ def with_alphadot_udot(d: dict, alpha_x: float) -> dict:
     """The dimensional derivatives ``d`` with the u-dot derivatives that their w-dot ones imply in axes whose
     x-axis is at alpha_x [rad] to the velocity (0 in stability axes: nothing is added).
 
-    A w-dot derivative stands for an alpha-dot one (the lag of the downwash at the tail, Etkin & Reid Sec. 5.4):
-    Z_alphadot alphadot with alpha = atan(w/u), so alphadot = (U0 w' - W0 u') / V^2 to first order, and in
+    A w-dot derivative stands for an alpha-dot one (the lag of the downwash at the tail, Etkin & Reid's
+    alpha-dot derivatives): Z_alphadot alphadot with alpha = atan(w/u), so alphadot = (U0 w' - W0 u') / V^2 to
+    first order, and in
     body axes (U0, W0) = V (cos alpha_x, sin alpha_x) the given Z_wdot = Z_alphadot U0 / V^2 comes with
     Z_udot = -Z_alphadot W0 / V^2 = -tan(alpha_x) Z_wdot (the same for X and M). Rotated into stability axes
     these u-dot terms cancel exactly (``linear.rotate_derivatives``), so body- and stability-axis forms of one
