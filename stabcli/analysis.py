@@ -688,7 +688,8 @@ class SimResult(NamedTuple):
     file: str
     name: str
     columns: dict  # SIM_COLUMNS -> (k,) arrays, SI and radians
-    trim: dict  # alpha [rad], elevator [rad] or None, thrust [N], CL, CD (reference), residual (u', w', q')
+    trim: dict  # alpha [rad] (body axes if alpha_is_body, else from the stability x-axis), elevator [rad] or
+    # None, thrust [N], CL, CD (reference), residual (u', w', q')
     attitude: str
     dt: float  # integration step [s]
 
@@ -745,7 +746,8 @@ def simulate(ac: Aircraft, inputs=(), perturb=None, duration=60.0, dt=0.01, rate
     cols.update(t=times, x=X[:, 9], y=X[:, 10], h=(f.altitude or 0.0) - X[:, 11], V=V,
                 alpha=np.arctan2(w, u) + (f.alpha0 - alpha_x), beta=np.arcsin(np.clip(v / V, -1, 1)))  # fmt: skip
     CL, CD = (float(params.coefficients[dynamics.COEFFICIENTS.index(k)]) for k in ("CL", "CD"))
-    trim = {"alpha": float(alpha_trim + f.alpha0 - alpha_x), "thrust": float(thrust), "CL": CL, "CD": CD,
+    trim = {"alpha": float(alpha_trim + f.alpha0 - alpha_x), "alpha_is_body": f.alpha_given or alpha_x != 0.0,
+            "thrust": float(thrust), "CL": CL, "CD": CD,
             "elevator": float(de0) if "Cm_de" in controls else None,
             "residual": [float(x) for x in residual]}  # fmt: skip
     return SimResult(ac.file, ac.name, {k: cols[k] for k in SIM_COLUMNS}, trim, attitude, dt)

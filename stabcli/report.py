@@ -859,8 +859,8 @@ def simulation_sections(r) -> list:
     trim = [("thrust", r.trim["thrust"], "N"),
             ("lift and drag coefficients CL, CD", f"{num(r.trim['CL'])}, {num(r.trim['CD'])}", ""),
             ("residual max |u', w', q'|", max(abs(x) for x in r.trim["residual"]), "SI")]  # fmt: skip
-    if r.trim["alpha"] is not None:
-        trim.insert(0, ("angle of attack", math.degrees(r.trim["alpha"]), "deg"))
+    what = "angle of attack" if r.trim["alpha_is_body"] else "angle of attack from the reference (no alpha_deg)"
+    trim.insert(0, (what, math.degrees(r.trim["alpha"]), "deg"))
     if r.trim["elevator"] is not None:
         trim.insert(0, ("elevator (from the reference deflection)", math.degrees(r.trim["elevator"]), "deg"))
     rows = []

@@ -41,8 +41,9 @@ class Flight(NamedTuple):
     density: float  # rho [kg/m^3]
     altitude: float | None  # [m]
     mach: float | None
-    alpha0: float  # body-axis angle of attack of the reference condition [rad]
+    alpha0: float  # body-axis angle of attack of the reference condition [rad] (0 where not given)
     gamma0: float  # flight-path angle [rad]
+    alpha_given: bool = True  # the file gives alpha_deg (else alpha0 = 0 stands for "unknown")
 
     @property
     def dynamic_pressure(self) -> float:
@@ -519,6 +520,7 @@ class _Converter:
             mach,
             math.radians(f.get("alpha_deg", 0.0)),
             math.radians(f.get("gamma_deg", 0.0)),
+            "alpha_deg" in f,
         )
 
     def aero(self, reference, inertia) -> Aero | None:

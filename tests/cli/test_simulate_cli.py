@@ -110,6 +110,12 @@ def test_trim_is_reported_with_the_model_s_lift_and_drag():
     assert trim["CL"] == pytest.approx(636636 / (177 * 5500), rel=0.01)
     assert 0.0 < trim["CD"] < trim["CL"] / 5 and trim["elevator"] == 0.0
     assert trim["alpha"] == pytest.approx(math.radians(4.6)) and max(map(abs, trim["residual"])) < 1e-9
+    assert trim["alpha_is_body"]  # body axes at alpha_deg 4.6
+    # Etkin & Reid's stability-axis 747 gives no body angle of attack: the 0 is the reference, and says so
+    doc = json.loads(run("simulate", "aircraft/747.yaml", "--duration", "0.1", "-f", "json").stdout)
+    assert not doc["trim"]["alpha_is_body"]
+    table = run("simulate", "aircraft/747.yaml", "--duration", "0.1").stdout
+    assert "angle of attack from the reference (no alpha_deg)" in table
 
 
 def test_no_airspeed_is_a_clear_error_not_a_traceback():
