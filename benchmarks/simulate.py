@@ -24,6 +24,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from _timing import best  # noqa: E402  (benchmarks/ is the script's folder)
+
 from stabcli import load_aircraft  # noqa: E402
 from stabcli.analysis import nonlinear_params  # noqa: E402
 from stabcli.core import dynamics  # noqa: E402
@@ -41,21 +43,11 @@ def main():
     def f(t, x):
         return dynamics.derivatives(t, x, params)
 
-    def best(fn, repeat=3):
-        fn()  # load or compile the kernels
-        times = []
-        for _ in range(repeat):
-            t = time.perf_counter()
-            fn()
-            times.append(time.perf_counter() - t)
-        return min(times)
-
     rates = {}
     for hz in (100, 120):
         dt = 1 / hz
-        rates[hz] = args.duration / best(
-            lambda dt=dt: dynamics.integrate(params, x0, dt, round(args.duration / dt))
-        )
+        steps = round(args.duration / dt)
+        rates[hz] = args.duration / best(lambda dt=dt, n=steps: dynamics.integrate(params, x0, dt, n), warm=True)
         print(f"stabcli, fixed step {hz} Hz (RK4)       {rates[hz]:10,.0f} simulated s per wall s")
     from scipy.integrate import solve_ivp
 
@@ -91,7 +83,7 @@ def main():
     scatter = rng.normal(1.0, 0.1, (n, params.coefficients.size))  # 10 % coefficient scatter
     batch = params._replace(coefficients=params.coefficients[None] * scatter)
     x = np.repeat(x0[None], n, axis=0)
-    wall = best(lambda: dynamics.integrate(batch, x, dt, round(seconds / dt), every=100), repeat=1)
+    wall = best(lambda: dynamics.integrate(batch, x, dt, round(seconds / dt), every=100), repeat=1, warm=True)
     rate = n * seconds / wall
     print(f"batched Monte Carlo, {n} aircraft, 100 Hz  {rate:10,.0f} aircraft-seconds per wall s (goal 10,000)")
 

@@ -20,18 +20,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from _timing import best  # noqa: E402  (benchmarks/ is the script's folder)
+
 from stabcli import load_aircraft  # noqa: E402
 from stabcli.analysis import dimensional_derivatives, sweep  # noqa: E402
 from stabcli.core import linear  # noqa: E402
-
-
-def best(f, repeat=3):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():

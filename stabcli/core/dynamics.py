@@ -27,8 +27,8 @@ Aerospace Vehicle Dynamics (AIAA), eq. (4.77) with its norm-keeping term::
     q' = 1/2 Omega(p, q, r) q + k (1 - |q|^2) q
 
 with q0 the scalar part (keep k dt < 1); nothing is renormalised between steps. Kroo's printed quaternion
-DCM (Sec. 3.1.3) lost its layout; the matrix used here is the standard one (``dcm_quaternion``), checked
-against the Euler-angle DCM in the tests.
+DCM (Sec. 3.1.3) lost its layout; the kernel uses the standard one, and the tests check both of its
+direction-cosine matrices (Euler and quaternion) against the product of the three elementary rotations.
 
 Aerodynamic model: Kroo Sec. 3.3.1 (forces and moments as coefficients on rho Vt^2 S / 2, with
 Vt^2 = U^2 + V^2 + W^2 and tan(alpha) = W/U) built up as in Sec. 3.4.3 (reference values plus stability
@@ -74,7 +74,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .derivatives import to_coefficients
-from .linear import assemble, rotate_derivatives
+from .linear import rotate_derivatives
 
 STATES_EULER = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
 STATES_QUATERNION = ("u", "v", "w", "p", "q", "r", "q0", "q1", "q2", "q3", "x_e", "y_e", "z_e")
@@ -228,28 +228,6 @@ def quaternion_to_euler(quat) -> np.ndarray:
     theta = np.arcsin(np.clip(-2 * (q1 * q3 - q0 * q2), -1.0, 1.0))
     psi = np.arctan2(2 * (q1 * q2 + q0 * q3), q0**2 + q1**2 - q2**2 - q3**2)
     return np.stack([phi, theta, psi], axis=-1)
-
-
-def dcm_euler(phi, theta, psi) -> np.ndarray:
-    """(..., 3, 3) direction-cosine matrix earth -> body (x_b = B x_e) of the 3-2-1 Euler angles."""
-    cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), np.cos(psi), np.sin(psi)
-    rows = [
-        [ct * cp, ct * sp, -st],
-        [sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct],
-        [cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct],
-    ]
-    return assemble(rows)
-
-
-def dcm_quaternion(quat) -> np.ndarray:
-    """(..., 3, 3) direction-cosine matrix earth -> body of a unit quaternion (Stevens & Lewis)."""
-    q0, q1, q2, q3 = np.moveaxis(np.asarray(quat, dtype=float), -1, 0)
-    rows = [
-        [q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 + q0 * q3), 2 * (q1 * q3 - q0 * q2)],
-        [2 * (q1 * q2 - q0 * q3), q0**2 - q1**2 + q2**2 - q3**2, 2 * (q2 * q3 + q0 * q1)],
-        [2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), q0**2 - q1**2 - q2**2 + q3**2],
-    ]
-    return assemble(rows)
 
 
 # --- kernels: plain Python, compiled with numba for ``integrate`` ------------------------------------------

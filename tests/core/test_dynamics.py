@@ -177,7 +177,7 @@ def test_pull_up_through_vertical():
     quat = np.stack([np.cos(th / 2), 0 * th, np.sin(th / 2), 0 * th], -1)
     assert np.max(np.abs(traj[:, 6:10] - quat)) < 1e-9
     Ve = np.stack([V0 * np.cos(th0) + 0 * t, 0 * t, -V0 * np.sin(th0) + g * t], -1)  # earth axes, z down
-    Vb = np.einsum("nij,nj->ni", dy.dcm_quaternion(quat), Ve)
+    Vb = np.einsum("nij,nj->ni", np.array([dcm(0.0, a, 0.0) for a in th]), Ve)
     assert np.max(np.abs(traj[:, :3] - Vb)) < 1e-6
     assert np.max(np.abs(traj[:, 3:6] - [0.0, q, 0.0])) < 1e-12
     pos = np.stack([Ve[:, 0] * t, 0 * t, -V0 * np.sin(th0) * t + g * t**2 / 2], -1)
@@ -210,21 +210,40 @@ def test_euler_kinematics_reject_the_singularity_and_bad_input():
         dy.integrate(p, np.zeros(12), 0.01, 3, controls=np.zeros((3, 4)))
 
 
-def test_attitude_conversions_round_trip_and_match():
-    """Euler -> quaternion -> Euler is the identity for |theta| < 90 deg; the two direction-cosine matrices
-    agree (the quaternion one from the standard formula, not Kroo's garbled print) and are orthonormal. All
-    measured at 2.4e-15 or below (round-off of a few operations); asserted 1e-14, and 1e-12 for the round
-    trip through arcsin and arctan2."""
+def dcm(phi, theta, psi):
+    """Earth -> body direction cosines of 3-2-1 Euler angles as the product of the three elementary rotations,
+    x_b = R_x(phi) R_y(theta) R_z(psi) x_e (Kroo Sec. 3.1.2): an oracle independent of the model's formulas."""
+    c, s = np.cos, np.sin
+    Rx = np.array([[1, 0, 0], [0, c(phi), s(phi)], [0, -s(phi), c(phi)]])
+    Ry = np.array([[c(theta), 0, -s(theta)], [0, 1, 0], [s(theta), 0, c(theta)]])
+    Rz = np.array([[c(psi), s(psi), 0], [-s(psi), c(psi), 0], [0, 0, 1]])
+    return Rx @ Ry @ Rz
+
+
+def test_attitude_conversions_round_trip_and_the_kernel_s_direction_cosines():
+    """Euler -> quaternion -> Euler is the identity for |theta| < 90 deg. The kernel's two direction-cosine
+    matrices (Euler, and quaternion from the standard formula, not Kroo's garbled print), seen through what they
+    drive without air and without rates: the position rates B^T (u, v, w) and the accelerations g B (0, 0, 1)
+    equal those of the elementary-rotation product ``dcm`` for 200 random attitudes and velocities. Measured
+    3.6e-16 of the speed (and of g) at most; asserted 1e-13 (and 1e-12 for the round trip through arcsin and
+    arctan2)."""
     rng = np.random.default_rng(1)
     ang = np.column_stack([rng.uniform(-3.1, 3.1, 200), rng.uniform(-1.5, 1.5, 200), rng.uniform(-3.1, 3.1, 200)])
     quat = dy.euler_to_quaternion(*ang.T)
     assert np.allclose(np.linalg.norm(quat, axis=-1), 1.0, atol=1e-14)
     assert np.max(np.abs(dy.quaternion_to_euler(quat) - ang)) < 1e-12
-    B = dy.dcm_euler(*ang.T)
-    assert np.max(np.abs(dy.dcm_quaternion(quat) - B)) < 1e-14
-    assert np.max(np.abs(B @ np.swapaxes(B, -1, -2) - np.eye(3))) < 1e-14
+    vel = rng.normal(0.0, 50.0, (200, 3))
+    B = np.array([dcm(*a) for a in ang])
+    want_pos = np.einsum("nji,nj->ni", B, vel)  # B^T V
+    want_acc = 9.80665 * B[:, :, 2]  # gravity in body axes
+    for attitude, att in (("euler", ang), ("quaternion", quat)):
+        p = dy.make_params({}, 1.0, 1.0, 1.0, 1.0, 0.0, 10.0, rho=0.0, attitude=attitude)
+        x = np.concatenate([vel, np.zeros((200, 3)), att, np.zeros((200, 3))], axis=1)
+        dx = dy.derivatives(0.0, x, p)
+        assert np.max(np.abs(dx[:, -3:] - want_pos)) < 1e-13 * np.abs(vel).max(), attitude
+        assert np.max(np.abs(dx[:, :3] - want_acc)) < 1e-13 * 9.80665, attitude
     # theta alone: B takes the earth x-axis to (cos theta, 0, sin theta) in body axes, nose up
-    assert dy.dcm_euler(0.0, 0.3, 0.0)[:, 0] == pytest.approx([math.cos(0.3), 0.0, math.sin(0.3)])
+    assert dcm(0.0, 0.3, 0.0)[:, 0] == pytest.approx([math.cos(0.3), 0.0, math.sin(0.3)])
 
 
 def test_rk4_is_fourth_order_on_a_batch(case):
