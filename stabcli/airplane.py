@@ -104,7 +104,10 @@ def airframe(ac: Aircraft, derivatives: dict | None = None, increments: dict | N
     if "CT_u" in c:
         CT = c.get("CD", 0.0) + C_W * math.sin(f.gamma0)
         exponent = 2 + c["CT_u"] / CT if CT else None
-    return cond.Airframe(c, r.area, r.span, r.chord, f.alpha0, _stability_inertia(ac), aero.polar, exponent)
+    e = ac.controls.derivatives if ac.controls is not None else {}
+    elevator = (e.get("CL_de", 0.0), e.get("CD_de", 0.0), e["Cm_de"]) if e.get("Cm_de") else None
+    return cond.Airframe(c, r.area, r.span, r.chord, f.alpha0, _stability_inertia(ac), aero.polar, exponent,
+                         elevator)  # fmt: skip
 
 
 def flight_values(ac: Aircraft, values: dict) -> tuple:
@@ -127,8 +130,10 @@ def flight_values(ac: Aircraft, values: dict) -> tuple:
 
 
 def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Point:
-    """The airplane with ``values`` changed ({name: value or array, SI; names as ``sweeping.sweep_names``});
-    ``apparent``: with the air's apparent mass where a lattice model has it (False: the rigid body alone)."""
+    """The airplane with ``values`` changed ({name: value or array, SI; names as ``sweeping.sweep_names``}),
+    trimmed there; ``apparent``: with the air's apparent mass where a lattice model has it (False: the rigid
+    body alone). A lattice airplane is trimmed and linearised by its lattice at each condition
+    (``equilibrium.lattice_states``); a derivative file by its linear aerodynamic model (``core.condition``)."""
     from . import sources
     from .analysis import _alpha_x, dimensional_derivatives
 
@@ -136,15 +141,24 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     keys = derivative_keys(ac)
     derivs = {k: v for k, v in values.items() if k in keys}
     a = cg_shift(ac, values)
+    moved = bool(np.any(np.asarray(a) != 0))
     f, r = ac.flight, ac.reference
     retrim = any(k in values for k in CONDITION)
     V, rho, m, gamma = flight_values(ac, values)
     inc = sources.increments(ac, values)
-    if retrim or inc or ac.aero.form == "coefficients":
+    if ac.estimate is not None and (retrim or moved) and not inc:
+        return _lattice_point(ac, values, derivs, a, apparent)
+    # a file that can be re-trimmed is, for a c.g. move too (the elevator holds the moment about the new c.g.)
+    retrimmable = r is not None and ac.inertia is not None
+    if retrim or inc or ac.aero.form == "coefficients" or (moved and retrimmable):
         af = airframe(ac, derivs, inc)
-        flown = cond.at(af, cond.Condition(V, rho, m, ac.gravity, gamma, a), retrim=retrim)
+        flown = cond.at(af, cond.Condition(V, rho, m, ac.gravity, gamma, a), retrim=retrim or moved)
         c = flown.coefficients
-        trim = {"CL": c["CL"], "CD": c.get("CD", 0.0), "alpha_body": flown.alpha_body} if retrim else None
+        trim = None
+        if retrim or moved:
+            trim = {"CL": c["CL"], "CD": c.get("CD", 0.0), "alpha_body": flown.alpha_body}
+            if flown.elevator is not None:
+                trim["elevator_change"] = flown.elevator
         sm = cond.static_margin(flown.derivatives, r.chord, flown.alpha_body) if ac.aero.longitudinal else None
         d, inertia = _with_apparent_mass(ac, flown.derivatives, flown.inertia, rho) if apparent else (
             flown.derivatives, flown.inertia)  # fmt: skip
@@ -152,14 +166,45 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     swapped = ac._replace(aero=ac.aero._replace(values={**ac.aero.values, **derivs}))
     d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(swapped)
     alpha_x = _alpha_x(ac)
-    if np.any(np.asarray(a) != 0):
+    if moved:  # no `reference` or inertias to re-trim with: the moment is trimmed, alpha held
         delta = f.alpha0 - alpha_x  # the body x-axis, delta above the derivatives' x-axis
-        d = cond.transfer(d, -a * math.cos(delta), a * math.sin(delta))
+        d = cond.trimmed_transfer(d, -a * math.cos(delta), a * math.sin(delta), m * ac.gravity,
+                                  alpha_x + gamma, V, alpha_x)  # fmt: skip
     sm = None
     if r is not None and ac.aero.longitudinal:
         ds = linear.rotate_derivatives(d, alpha_x) if alpha_x else d
         sm = cond.static_margin(ds, r.chord, f.alpha0)
     return Point(d, m, (Ixx, Iyy, Izz, Ixz), V, rho, gamma, alpha_x, ac.gravity, None, sm)
+
+
+def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) -> Point:
+    """A lattice airplane at the points: trimmed and linearised by its own lattice there."""
+    from . import equilibrium
+
+    V, rho, m, gamma = flight_values(ac, values)
+    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
+    mach = equilibrium.mach_number(ac, V, rho, h)
+    st = equilibrium.lattice_states(ac, V, rho, m, gamma, mach, a)
+    n = st.alpha.size
+    coeffs = {**st.coefficients, **derivs}
+    af = airframe(ac)
+    flown = cond.at(af, cond.Condition(V, rho, m, ac.gravity, gamma), trimmed=(coeffs, st.alpha, None))
+    d, inertia = flown.derivatives, flown.inertia
+    if apparent and st.apparent is not None:
+        acc, extra = st.apparent
+        d = {**d, **{k: d.get(k, 0.0) + v for k, v in acc.items()}}
+        inertia = tuple(i + extra[k] for i, k in zip(inertia, ("Ixx", "Iyy", "Izz", "Ixz"), strict=True))
+    trim = {"CL": coeffs["CL"], "CD": coeffs["CD"], "alpha_body": st.alpha}
+    if st.pitch_control is not None:
+        trim["elevator"] = st.pitch_control[1]
+    sm = cond.static_margin(flown.derivatives, ac.reference.chord, st.alpha)
+    scalar = all(np.ndim(v) == 0 for v in values.values())
+    if scalar and n == 1:
+        d = {k: float(np.ravel(v)[0]) if np.ndim(v) else v for k, v in d.items()}
+        inertia = tuple(float(np.ravel(i)[0]) for i in inertia)
+        trim = {k: float(np.ravel(v)[0]) for k, v in trim.items()}
+        sm = float(np.ravel(sm)[0])
+    return Point(d, m, inertia, V, rho, gamma, 0.0, ac.gravity, trim, sm)
 
 
 def _with_apparent_mass(ac: Aircraft, d: dict, inertia: tuple, rho) -> tuple[dict, tuple]:

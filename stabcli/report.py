@@ -950,7 +950,8 @@ def junit_xml(rows) -> str:
 SWEEP_EXTRA = {  # chunk field -> (column, unit) of the sweep CSV beyond the modes
     "static_margin": "static_margin [c]", "neutral_point": "neutral_point [m]",
     "static_margin_geometry": "static_margin_geometry [c]", "neutral_point_geometry": "neutral_point_geometry [m]",
-    "CL": "CL", "CD": "CD", "alpha_body": "alpha_body [rad]",
+    "CL": "CL", "CD": "CD", "alpha_body": "alpha_body [rad]", "elevator": "elevator [rad]",
+    "elevator_change": "elevator_change [rad]",
 }  # fmt: skip
 SWEEP_MODE_UNITS = {"eigenvalue_real": "1/s", "eigenvalue_imag": "1/s", "omega_n": "rad/s", "period": "s",
                     "time_to_half": "s", "time_to_double": "s", "time_constant": "s"}  # fmt: skip
@@ -1513,6 +1514,10 @@ def derivatives_yaml(ac, rows, est) -> str:
            "# alphadot c/2V; speed u/V), with where each comes from. Paste in place of the file's `aero:` (and",
            "# `controls:`) to freeze them."]  # fmt: skip
     out += [f"# lattice: {n}" for n in (est.notes if est is not None else ())]
+    if ac.estimate is not None:  # the file's own derivatives are the lattice's: their axes are those of its trim
+        alpha = float(f"{math.degrees(ac.estimate.alpha):.10g}")
+        out += [f"# they are in the stability axes of the lattice's trim: give `flight: alpha_deg: {alpha}` with "
+                "them (the inertias turn by it)"]  # fmt: skip
     out += ["aero:", "  axes: stability", "  coefficients:"] + [line("    ", r) for r in coeffs]
     if controls:
         out += ["controls:"] + [line("  ", r) for r in controls]

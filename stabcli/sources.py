@@ -46,7 +46,7 @@ def has_lattice(ac: Aircraft) -> bool:
     return ac.lattice is not None or (ac.geometry is not None and ac.planform is not None)
 
 
-def _model(ac: Aircraft, geometry=None):
+def lattice_model(ac: Aircraft, geometry=None):
     """(surfaces, reference, cd0, options, notes) of the file's lattice: its `lattice` section, or the lattice of
     its parametric geometry (``geometry`` = (configuration, planform) replaces the file's: a swept geometry)."""
     from .core import vlm
@@ -87,7 +87,7 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
     cfgs = geometries if geometries is not None else [None]
     parts, notes, ref, options = [], (), None, None
     for start in range(0, len(cfgs), BATCH):
-        models = [_model(ac, cfg) for cfg in cfgs[start : start + BATCH]]
+        models = [lattice_model(ac, cfg) for cfg in cfgs[start : start + BATCH]]
         _, ref, cd0, options, notes = models[0]
         CL, mach = _condition(ac, ref.S)
         if method == "avl":
@@ -100,9 +100,9 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
         else:  # panel counts that change with the geometry: one at a time
             parts += [vlm.analyse(lat, ref, mach=mach, CL=CL, cd0=cd0, options=options) for lat in lattices]
     apparent = None
-    if options.apparent_mass and geometries is None:  # the file's own lattice: its air's apparent mass
-        lat = lattices[0] if method != "avl" else vlm.build_lattice(models[0][0])
-        apparent = vlm.apparent_mass_terms(lat, ac.flight.density, ac.flight.alpha0)
+    if options.apparent_mass and geometries is None:  # the file's own lattice: its air's apparent mass, in the
+        lat = lattices[0] if method != "avl" else vlm.build_lattice(models[0][0])  # stability axes of its trim
+        apparent = vlm.apparent_mass_terms(lat, ac.flight.density, float(np.ravel(parts[0].alpha)[0]))
     return _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched=geometries is not None)
 
 
@@ -162,7 +162,9 @@ def resolve(ac: Aircraft, method: str = "vlm") -> Aircraft:
     values = dict(est.coefficients)
     aero = Aero("coefficients", "stability", values, longitudinal=True, lateral=True)
     controls = ac.controls or Controls(dict(est.controls), (None, None))
-    return ac._replace(aero=aero, controls=controls, estimate=est)
+    # the trimmed state is the lattice's: its body angle of attack turns the inertias into its stability axes
+    flight = ac.flight._replace(alpha0=float(est.alpha), alpha_given=True)
+    return ac._replace(aero=aero, controls=controls, estimate=est, flight=flight)
 
 
 _REFERENCES: list = []  # (aircraft, estimate) of the last geometry sweep: its chunks share the reference lattice

@@ -138,6 +138,10 @@ def notes(ac: Aircraft, names: list[str]) -> list[str]:
     """What a sweep of ``names`` re-trims and what it holds, in words (for the output)."""
     out = []
     retrim = [n for n in names if n in airplane.CONDITION]
+    geometry = [n for n in names if (n in SWEEP_GEOMETRY and n != "cg") or n in SWEEP_FIN]
+    if ac.estimate is not None and (retrim or "cg" in names) and not geometry:
+        out.append(equilibrium_note(ac))
+        return out
     if retrim and ac.aero is not None:
         drag = (
             "the file's drag polar CD0 + k CL^2" if ac.aero.polar else
@@ -146,17 +150,22 @@ def notes(ac: Aircraft, names: list[str]) -> list[str]:
         )  # fmt: skip
         cl = f"; the file's CL {ac.aero.values['CL']:.4g} holds at its own condition only" if "CL" in \
             ac.aero.values else ""  # fmt: skip
+        pitch = ("alpha and the elevator move together for the lift and Cm = 0 about the c.g. (CL_de, Cm_de of "
+                 "`controls:`; `elevator_change` is the deflection from the file's)" if _elevator(ac) else
+                 "alpha moves by (CL - CL_ref)/CL_alpha (no Cm_de in `controls:`: the trim control's lift is "
+                 "left out)")  # fmt: skip
         out.append(f"re-trimmed at every point ({', '.join(retrim)} vary): CL = W cos(gamma)/(q S){cl}; "
-                   f"alpha moves by (CL - CL_ref)/CL_alpha; CD from {drag}; thrust holds the drag and the "
-                   "weight along the path; the inertias turn with alpha")  # fmt: skip
+                   f"{pitch}; CD from {drag}; thrust holds the drag and the weight along the path; the inertias "
+                   "turn with alpha")  # fmt: skip
         out.append(airplane.HELD)
     if "cg" in names and ac.aero is not None:
-        out.append("c.g.: every derivative moves to the new moment reference (lateral too); the inertias about "
-                   "the c.g. are held (the file does not say what moved)")  # fmt: skip
+        out.append("c.g.: every derivative moves to the new moment reference (lateral too), and the airplane is "
+                   "re-trimmed there: the moment the moved c.g. creates is the trim control's, whose speed "
+                   "derivative replaces it (Cm_u' = Cm_u + (a/c) CL_u); the inertias about the c.g. are held (the "
+                   "file does not say what moved)")  # fmt: skip
     if ac.aero is not None and ac.geometry is not None:
         out.append("static margin: that of the derivatives the modes use; the geometry build-up's is shown beside "
                    f"it and flagged where they differ by more than {MARGIN_DISAGREEMENT:g} c")  # fmt: skip
-    geometry = [n for n in names if (n in SWEEP_GEOMETRY and n != "cg") or n in SWEEP_FIN]
     if geometry and ac.aero is not None:
         from .sources import has_lattice
 
@@ -172,6 +181,20 @@ def notes(ac: Aircraft, names: list[str]) -> list[str]:
             out.append(f"{', '.join(geometry)}: moves the geometry's static margin only; the derivatives (and so "
                        "the modes) do not come from the geometry")  # fmt: skip
     return out
+
+
+def _elevator(ac: Aircraft) -> bool:
+    return ac.controls is not None and bool(ac.controls.derivatives.get("Cm_de"))
+
+
+def equilibrium_note(ac: Aircraft) -> str:
+    """What a lattice airplane's condition or c.g. sweep trims and holds, in words."""
+    held = ("; held: the fuselage's Gilruth term and the tail's downwash lag (not the lattice's) at the file's "
+            "Mach number" if ac.lattice is None else "")  # fmt: skip
+    return ("each point is the airplane flown there: its vortex lattice trims alpha and the pitch control for "
+            "CL = W cos(gamma)/(q S) and Cm = 0 about that point's c.g., at that point's Mach number, and gives "
+            "every derivative there; the inertias turn into that trim's stability axes and the air's apparent "
+            f"mass is that of the point's density{held}")  # fmt: skip
 
 
 def lattice_per_point(ac: Aircraft, names) -> bool:

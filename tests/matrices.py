@@ -38,11 +38,15 @@ def avl12(b747, **changes):
     return np.vectorize(lambda a: float(f"{a:.4g}"))(A)
 
 
-def lon_cg(b747, dx):
+def lon_cg(b747, dx, trimmed=False):
     """The 747's longitudinal matrix with the c.g. dx [m] aft of the reference point of its derivatives, written
     here from rigid-body kinematics: at the reference point w_ref = w - dx q (and w-dot likewise), so
-    Z' = Z(u, w - dx q, q, w-dot - dx q-dot) and M' = M(...) - dx Z; E&R (4.9,18) otherwise, inertia held."""
+    Z' = Z(u, w - dx q, q, w-dot - dx q-dot) and M' = M(...) - dx Z; E&R (4.9,18) otherwise, inertia held.
+    ``trimmed``: re-trimmed at the new c.g., where the lift W, now dx ahead of it, pitches the airplane up by
+    dx W and the elevator holds that; the elevator's moment grows as V^2, so M_u gains -2 dx W / V."""
     d, _, Iyy, _, _, m, V, g = b747
+    if trimmed:
+        d = {**d, "M_u": d.get("M_u", 0.0) - 2 * dx * m * g / V}
     D = lambda k: d.get(k, 0.0)  # noqa: E731
     Zwd, Mwd = D("Z_wdot"), D("M_wdot")
     E = np.array([[m, 0, 0, 0], [0, m - Zwd, dx * Zwd, 0], [0, -(Mwd - dx * Zwd), Iyy + dx * Mwd - dx**2 * Zwd, 0],

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -55,6 +56,8 @@ def test_frozen_derivatives_give_the_same_modes(trainer, tmp_path):
     frozen_doc = yaml.safe_load(text)
     del frozen_doc["lattice"]
     frozen_doc.update(yaml.safe_load(block))
+    alpha = re.search(r"alpha_deg: (\S+)\` with them", block)  # the trim's axes, which the inertias turn into
+    frozen_doc["flight"]["alpha_deg"] = float(alpha.group(1))
     frozen = tmp_path / "frozen.yaml"
     frozen.write_text(yaml.safe_dump(frozen_doc), encoding="utf-8")
     a = {m.name: m.eigenvalue for m in modes(load_aircraft(str(frozen))).modes}

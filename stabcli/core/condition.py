@@ -99,6 +99,7 @@ class Airframe(NamedTuple):
     inertia: tuple  # (Ixx, Iyy, Izz, Ixz) [kg m^2] in the reference stability axes, about the c.g.
     polar: tuple | None = None  # (CD0, k): CD = CD0 + k CL^2, when the file gives a drag polar
     thrust_exponent: float | None = None  # n of T ~ V^n when the file gives CT_u (2 + CT_u / CT at the reference)
+    elevator: tuple | None = None  # (CL_de, CD_de, Cm_de) [1/rad], when the file gives the pitch control's moment
 
 
 class Condition(NamedTuple):
@@ -119,38 +120,80 @@ class Flown(NamedTuple):
     inertia: tuple  # (Ixx, Iyy, Izz, Ixz) [kg m^2] in those axes
     coefficients: dict  # the re-trimmed coefficients (CL, CD, CD_alpha, CT_u, ...)
     alpha_body: object  # body angle of attack [rad]
+    elevator: object = None  # the pitch control's deflection from the reference condition's [rad], where known
 
 
-def retrimmed(af: Airframe, cond: Condition) -> tuple[dict, object]:
-    """The coefficients re-trimmed at the condition (module docstring) and the body angle of attack [rad]."""
+def retrimmed(af: Airframe, cond: Condition) -> tuple[dict, object, object]:
+    """The coefficients re-trimmed at the condition (module docstring), the body angle of attack [rad] and the
+    elevator's change from the reference condition [rad] (None without Cm_de).
+
+    With the elevator's derivatives the trim holds lift and moment together (Etkin & Reid 1996, Sec. 2.4)::
+
+        CL_alpha d_alpha + CL_de d_e = CL - CL_ref
+        Cm_alpha d_alpha + Cm_de d_e = -(a/c) C_W cos(alpha + gamma)
+
+    the right side of the second being the moment about the file's moment reference of the force that holds
+    the weight, W cos(alpha + gamma) normal to the body x-axis, acting at the c.g. a aft of it (zero moment about
+    the c.g. itself); alpha in it is iterated (three passes reach 1e-12 for any c.g. a chord away)."""
     c0 = af.coefficients
     q_bar = 0.5 * cond.rho * cond.V**2
     C_W = cond.m * cond.g / (q_bar * af.S)
     CL = C_W * np.cos(cond.gamma)
-    CL_alpha = c0.get("CL_alpha", 0.0)
-    d_alpha = (CL - c0["CL"]) / CL_alpha if CL_alpha else 0.0 * CL
+    CL_alpha, Cm_alpha = c0.get("CL_alpha", 0.0), c0.get("Cm_alpha", 0.0)
+    dCL = CL - c0["CL"]
+    a = np.asarray(cond.cg_aft, dtype=float)
+    d_e = None
+    if af.elevator is not None and np.all(CL_alpha * af.elevator[2] - af.elevator[0] * Cm_alpha != 0):
+        CL_de, _, Cm_de = af.elevator
+        det = CL_alpha * Cm_de - CL_de * Cm_alpha
+        d_alpha = dCL / CL_alpha if CL_alpha else 0.0 * CL
+        for _ in range(3):
+            moment = -(a / af.c) * C_W * np.cos(af.alpha_body + d_alpha + cond.gamma)
+            d_alpha = (dCL * Cm_de - CL_de * moment) / det
+            d_e = (CL_alpha * moment - Cm_alpha * dCL) / det
+    else:
+        d_alpha = dCL / CL_alpha if CL_alpha else 0.0 * CL
     out = {**c0, "CL": CL}
     if af.polar is not None:
         CD0, k = af.polar
         out["CD"], out["CD_alpha"] = CD0 + k * CL**2, 2 * k * CL * CL_alpha
     else:
-        out["CD"] = c0.get("CD", 0.0) + c0.get("CD_alpha", 0.0) * d_alpha
+        CD_de = af.elevator[1] if af.elevator is not None and d_e is not None else 0.0
+        out["CD"] = c0.get("CD", 0.0) + c0.get("CD_alpha", 0.0) * d_alpha + CD_de * (0.0 if d_e is None else d_e)
     if af.thrust_exponent is not None:
         out["CT_u"] = (af.thrust_exponent - 2) * (out["CD"] + C_W * np.sin(cond.gamma))
-    return out, af.alpha_body + d_alpha
+    return out, af.alpha_body + d_alpha, d_e
 
 
-def at(af: Airframe, cond: Condition, retrim: bool = True) -> Flown:
-    """The airplane flown at ``cond``: coefficients re-trimmed there (``retrim``; else the reference ones, e.g.
-    for a c.g. move alone), made dimensional (Etkin & Reid Tables 4.4-4.5, ``derivatives.from_coefficients``),
-    the inertia turned by the change of angle of attack (Etkin & Reid eq. 4.7,5), and the moment reference moved
-    to the c.g. (``transfer``; a shift a aft along the body axis is (-a cos(alpha), a sin(alpha)) in (x, z))."""
+def trimmed_transfer(d: dict, dx, dz, W, theta, V, alpha_x=0.0) -> dict:
+    """``transfer`` to a moment reference moved by (dx, dz) [m] of an airplane trimmed about the new point: the
+    steady aerodynamic moment about the new point is zero, so about the old one it is M_0 = dz F_x - dx F_z, F the
+    force that holds the weight W [N] (in axes whose x-axis has attitude theta [rad], F = W (sin theta, 0,
+    -cos theta)). That moment is the trim control's, which scales with the dynamic pressure, and so carries the
+    speed derivative 2 M_0/V dV/du (and dV/dw; dV/du = cos alpha_x, dV/dw = sin alpha_x for derivative axes
+    alpha_x [rad] from the velocity): added before the move, it makes M_u' = M_u - a Z_u - 2 a W/V for a c.g. a
+    aft in stability axes, i.e. Cm_u' = Cm_u + (a/c) CL_u, the model of the re-trimmed airplane (without it the
+    moved c.g. keeps an untrimmed moment's speed derivative). V [m/s]; values may be arrays."""
+    F_x, F_z = W * np.sin(theta), -W * np.cos(theta)
+    k = 2 * (dz * F_x - dx * F_z) / V
+    d = {**d, "M_u": d.get("M_u", 0.0) + k * np.cos(alpha_x), "M_w": d.get("M_w", 0.0) + k * np.sin(alpha_x)}
+    return transfer(d, dx, dz)
+
+
+def at(af: Airframe, cond: Condition, retrim: bool = True, trimmed: tuple | None = None) -> Flown:
+    """The airplane flown at ``cond``: coefficients re-trimmed there (``retrim``; else the reference ones; or
+    ``trimmed`` = (coefficients, body alpha [rad], elevator) found by another model, the lattice), made
+    dimensional (Etkin & Reid Tables 4.4-4.5, ``derivatives.from_coefficients``), the inertia turned by the change
+    of angle of attack (Etkin & Reid eq. 4.7,5), and the moment reference moved to the c.g. re-trimmed there
+    (``trimmed_transfer``; a shift a aft along the body axis is (-a cos(alpha), a sin(alpha)) in (x, z))."""
     from .linear import rotate_inertia
 
-    if retrim:
-        coeffs, alpha = retrimmed(af, cond)
+    if trimmed is not None:
+        coeffs, alpha, d_e = trimmed
+    elif retrim:
+        coeffs, alpha, d_e = retrimmed(af, cond)
     else:
-        coeffs, alpha = af.coefficients, af.alpha_body
+        coeffs, alpha, d_e = af.coefficients, af.alpha_body, None
     d = from_coefficients(
         coeffs, rho=cond.rho, V=cond.V, S=af.S, b=af.b, cbar=af.c, m=cond.m, g=cond.g, gamma0=cond.gamma
     )
@@ -159,8 +202,8 @@ def at(af: Airframe, cond: Condition, retrim: bool = True) -> Flown:
     a = np.asarray(cond.cg_aft, dtype=float)
     if np.any(a != 0):
         # the body x-axis is alpha above the velocity: a shift -a along it is (-a cos alpha, a sin alpha) in (x, z)
-        d = transfer(d, -a * np.cos(alpha), a * np.sin(alpha))
-    return Flown(d, (Ixx, Iyy, Izz, Ixz), coeffs, alpha)
+        d = trimmed_transfer(d, -a * np.cos(alpha), a * np.sin(alpha), cond.m * cond.g, cond.gamma, cond.V)
+    return Flown(d, (Ixx, Iyy, Izz, Ixz), coeffs, alpha, d_e)
 
 
 def static_margin(d: dict, c: float, delta=0.0) -> object:

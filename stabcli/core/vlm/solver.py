@@ -121,14 +121,20 @@ def core_radii(lat: Lattice, options: Options):
 
 
 class Solution(NamedTuple):
-    """Circulations per unit state, and the velocity influence at the bound legs. Per unit airspeed."""
+    """Circulations per unit state, and the velocity they induce at the bound legs. Per unit airspeed.
+
+    Only products with the circulations are kept of the bound-leg influence W (3N x N): the loads need W Gamma,
+    and Gamma is linear in the state, so W G_u and W G_du (3N x 6 (1 + K)) hold all of it in O(N) per unit state.
+    Every array may carry leading batch axes: a stack of lattices, or one lattice at many conditions (``moved``,
+    ``at_mach``)."""
 
     lattice: Lattice
-    mach: float
-    ref: np.ndarray  # (3,) moment and rotation reference point, geometry axes [m]
+    mach: object  # Mach number (an array where the batch holds conditions at several Mach numbers)
+    ref: np.ndarray  # (..., 3) moment and rotation reference point, geometry axes [m]
     G_u: np.ndarray  # (..., N, 6) circulation per unit freestream (3) and rotation (3) component
     G_du: np.ndarray  # (..., N, 6, K) ... per unit control variable
-    W: np.ndarray  # (..., 3, N, N) velocity (x, y, z) at bound-leg midpoints per unit circulation
+    WG_u: np.ndarray  # (..., N, 3, 6) velocity (x, y, z) at the bound-leg midpoints per unit state: W G_u
+    WG_du: np.ndarray  # (..., N, 3, 6, K) ... W G_du
     options: Options
 
 
@@ -160,9 +166,91 @@ def solve(lat: Lattice, mach: float, ref, options: Options | None = None) -> Sol
         rhs = np.where(off[..., :, None], 0.0, rhs)
         rhs_d = np.where(off[..., :, None], 0.0, rhs_d)
     G = np.linalg.solve(aic, np.concatenate([rhs, rhs_d], axis=-1))
+    del aic
     bound = ~np.eye(n, dtype=bool)
-    W = np.stack(horseshoe_velocity(lat.rv, lat.rv1, lat.rv2, rc, beta, bound=bound), -3)
-    return Solution(lat, mach, ref, G[..., :6], G[..., 6:].reshape(*G.shape[:-1], 6, K), W, options)
+    W = np.concatenate(horseshoe_velocity(lat.rv, lat.rv1, lat.rv2, rc, beta, bound=bound), -2)  # (..., 3N, N)
+    WG = (W @ G).reshape(*G.shape[:-2], 3, n, 6 * (1 + K)).swapaxes(-3, -2)  # (..., N, 3, 6 (1 + K))
+    del W
+    G_du = G[..., 6:].reshape(*G.shape[:-1], 6, K)
+    WG_du = WG[..., 6:].reshape(*WG.shape[:-1], 6, K)
+    return Solution(lat, mach, ref, G[..., :6], G_du, WG[..., :6], WG_du, options)
+
+
+def moved(sol: Solution, point) -> Solution:
+    """The solution about another moment and rotation reference ``point`` (..., 3) [m] (geometry axes), without a
+    new factorisation: a rotation omega about the new point is the same rotation about the old one plus the
+    freestream omega x (old - new), so the rotation columns gain the freestream ones times [d x] (d = new - old),
+    G_rot' = G_rot - G_free [d x] (and likewise for W G and the control columns). Exact."""
+    point = np.asarray(point, float)
+    d = point - sol.ref
+    C = np.zeros((*d.shape[:-1], 3, 3))  # [d x] a = d x a
+    C[..., 0, 1], C[..., 0, 2], C[..., 1, 2] = -d[..., 2], d[..., 1], -d[..., 0]
+    C[..., 1, 0], C[..., 2, 0], C[..., 2, 1] = d[..., 2], -d[..., 1], d[..., 0]
+
+    def turn(G, axis, core):  # the 6 state components on ``axis`` of G, which has ``core`` non-batch axes
+        G = np.moveaxis(G, axis, -1)
+        free = G[..., :3]
+        rot = G[..., 3:] - np.einsum("...j,...jk->...k", free, C.reshape(*C.shape[:-2], *[1] * (core - 1), 3, 3))
+        return np.moveaxis(np.concatenate([np.broadcast_to(free, rot.shape), rot], -1), -1, axis)
+
+    return sol._replace(ref=np.broadcast_to(point, np.broadcast_shapes(point.shape, sol.ref.shape)),
+                        G_u=turn(sol.G_u, -1, 2), G_du=turn(sol.G_du, -2, 3),
+                        WG_u=turn(sol.WG_u, -1, 3), WG_du=turn(sol.WG_du, -2, 4))  # fmt: skip
+
+
+MACH_TOLERANCE = 1e-12  # relative error aimed at when a solution is interpolated between Mach numbers
+
+
+def mach_nodes(low: float, high: float, most: int = 24) -> np.ndarray:
+    """Chebyshev points on [low, high] enough for the solution's polynomial interpolation in Mach to reach about
+    ``MACH_TOLERANCE``: it is analytic in M but for the Prandtl-Glauert branch points at M = +-1, so the error
+    falls as rho^-n, rho = t + sqrt(t^2 - 1), t = (2 - low - high)/(high - low) (the Bernstein ellipse through
+    M = 1; Trefethen, Approximation Theory and Approximation Practice, 2013, Thm. 8.2)."""
+    if high - low < 1e-12:
+        return np.array([low])
+    t = (2 - low - high) / (high - low)
+    rho = t + math.sqrt(t * t - 1)
+    n = min(most, max(2, math.ceil(-math.log(MACH_TOLERANCE) / math.log(rho)) + 1))
+    k = np.arange(n)
+    return 0.5 * (low + high) + 0.5 * (high - low) * np.cos(np.pi * (2 * k + 1) / (2 * n))
+
+
+def _lagrange(nodes: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """(len(x), len(nodes)) Lagrange basis of ``nodes`` at ``x`` (exactly 1 at a node)."""
+    L = np.ones((x.size, nodes.size))
+    for i, xi in enumerate(nodes):
+        for j, xj in enumerate(nodes):
+            if i != j:
+                L[:, i] *= (x - xj) / (xi - xj)
+    return L
+
+
+def at_mach(lat: Lattice, machs, ref, options: Options | None = None, span=None, cache=None) -> Solution:
+    """Solutions of one lattice at many Mach numbers (..., batched on the Mach array's shape). Each distinct Mach
+    number is solved (one factorisation each) when there are few; else the lattice is solved at ``mach_nodes``
+    and its per-unit-state arrays (circulations and induced velocities, smooth in Mach) are interpolated to each
+    one, to about ``MACH_TOLERANCE``: a speed sweep of a thousand points costs some tens of factorisations.
+    ``span`` (low, high): the Mach range to place the nodes on (a whole sweep's, when it comes in chunks);
+    ``cache``: {Mach: Solution} of factorisations already made for this lattice, reference and options."""
+    machs = np.asarray(machs, float)
+    flat = machs.ravel()
+    distinct, where = np.unique(flat, return_inverse=True)
+    nodes = mach_nodes(*(span or (distinct[0], distinct[-1])))
+    exact = distinct.size <= nodes.size
+    nodes = distinct if exact else nodes
+    cache = {} if cache is None else cache
+    for m in nodes:
+        if float(m) not in cache:
+            cache[float(m)] = solve(lat, float(m), ref, options)
+    sols = [cache[float(m)] for m in nodes]
+    stacked = {k: np.stack([getattr(x, k) for x in sols]) for k in ("G_u", "G_du", "WG_u", "WG_du")}
+    if exact:
+        arrays = {k: v[where] for k, v in stacked.items()}
+    else:
+        L = _lagrange(nodes, flat)
+        arrays = {k: np.einsum("pi,i...->p...", L, v) for k, v in stacked.items()}
+    arrays = {k: v.reshape(*machs.shape, *v.shape[1:]) for k, v in arrays.items()}
+    return sols[0]._replace(mach=machs, **arrays)
 
 
 # --- forces -------------------------------------------------------------------------------------------------
@@ -188,13 +276,10 @@ def loads(sol: Solution, u, delta):
     gam = np.einsum("...nk,...k->...n", Gu, u)
     dgam = np.concatenate([Gu, np.einsum("...nkq,...k->...nq", sol.G_du, u)], axis=-1)  # (..., N, 6+K)
     E = _state_fields(sol, lat.rv)  # (..., N, 3, 6)
-    n = lat.size
-    W = sol.W.reshape(*sol.W.shape[:-3], 3 * n, n)  # one matrix product (BLAS) for all three components
-    v = np.einsum("...nck,...k->...nc", E, u) + np.swapaxes(
-        (W @ gam[..., None]).reshape(*gam.shape[:-1], 3, n), -1, -2
-    )
-    dv = np.swapaxes((W @ dgam).reshape(*dgam.shape[:-2], 3, n, dgam.shape[-1]), -3, -2)  # (..., N, 3, 6 + K)
-    dv[..., :6] += E
+    # the induced velocity W Gamma and its derivatives, from the products W G kept by ``solve``
+    WGu = sol.WG_u + np.einsum("...nckq,...q->...nck", sol.WG_du, delta)  # (..., N, 3, 6)
+    v = np.einsum("...nck,...k->...nc", E + WGu, u)
+    dv = np.concatenate([E + WGu, np.einsum("...nckq,...k->...ncq", sol.WG_du, u)], axis=-1)  # (..., N, 3, 6+K)
     g = lat.rv2 - lat.rv1
     f = 2 * gam[..., None] * cross(v, g)  # (..., N, 3)
     df = 2 * dgam[..., None, :] * cross(v, g)[..., None] + 2 * gam[..., None, None] * cross(dv, g[..., None], -2)

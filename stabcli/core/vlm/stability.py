@@ -132,12 +132,15 @@ def analyse(
     sol = solution if solution is not None else solve(lat, mach, ref.point, options)
     names = list(lat.controls)
     K = len(names)
-    batch = lat.rc.shape[:-2]
+    # a stack of lattices, or one lattice at a batch of conditions (a solution ``moved`` to many c.g. stations,
+    # or ``at_mach`` of many Mach numbers, and a CL per condition)
+    batch = np.broadcast_shapes(lat.rc.shape[:-2], sol.G_u.shape[:-2], np.shape(CL), np.shape(alpha),
+                                *(np.shape(v) for v in (deflections or {}).values()))  # fmt: skip
     delta = np.zeros((*batch, K))
     for name, value in (deflections or {}).items():
         delta[..., names.index(name)] = value
     pitch = next((k for k, n in enumerate(names) if role(n) == trim_control), None) if trim_control else None
-    a = np.full(batch, 0.0 if alpha is None else float(alpha))
+    a = np.broadcast_to(0.0 if alpha is None else np.asarray(alpha, float), batch).copy()
     residual = np.zeros((*batch, 2))
     if alpha is None:
         if CL is None:
@@ -178,7 +181,7 @@ def analyse(
         taken.add(r)
         for key, C in ROLE_KEYS[r]:
             out[key] = ctrl[n][C]
-    x_np = ref.point[0] - ref.c * out["Cm_alpha"] / out["CL_alpha"]
+    x_np = sol.ref[..., 0] - ref.c * out["Cm_alpha"] / out["CL_alpha"]
     defl = {n: delta[..., k] for k, n in enumerate(names)}
     return Analysis(a, defl, out, ctrl, x_np, residual, options, lat.size)
 
@@ -207,16 +210,22 @@ def stack(lattices) -> Lattice:
     return Lattice(**arrays, controls=first.controls, surfaces=first.surfaces)
 
 
-def apparent_mass_terms(lat: Lattice, rho: float, alpha0: float) -> tuple[dict, dict]:
+def apparent_mass_terms(lat: Lattice, rho, alpha0) -> tuple[dict, dict]:
     """The air's apparent mass and inertia (``solver.apparent_mass``, AVL's APPGET, about the geometry origin) as
     stability-axis terms for ``core.linear``: acceleration derivatives {X_udot, X_wdot, Z_udot, Z_wdot, Y_vdot}
     [kg] (minus the apparent mass) and inertia increments {Ixx, Iyy, Izz, Ixz} [kg m^2] (Ixz = integral x z dm,
     so the tensor's x-z entry is -Ixz). AVL's MODE adds them to the rigid body's mass and inertia tensors
     (``amode.f`` SYSMAT: MAMAT = m I + rho AMASS, RIMAT = I + rho AINER). rho [kg/m^3], alpha0 [rad] the body
-    angle of attack that turns body into stability axes."""
+    angle of attack that turns body into stability axes (floats, or arrays of conditions)."""
     Mb, Ib = apparent_mass(lat)
     c, s = np.cos(alpha0), np.sin(alpha0)
-    C = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])  # body -> stability (nose-down turn by alpha0)
-    M, In = rho * C @ Mb @ C.T, rho * C @ Ib @ C.T
-    derivs = {"X_udot": -M[0, 0], "X_wdot": -M[0, 2], "Z_udot": -M[2, 0], "Z_wdot": -M[2, 2], "Y_vdot": -M[1, 1]}
-    return derivs, {"Ixx": In[0, 0], "Iyy": In[1, 1], "Izz": In[2, 2], "Ixz": -In[0, 2]}
+    z, o = np.zeros_like(c), np.ones_like(c)
+    C = np.stack([np.stack([c, z, s], -1), np.stack([z, o, z], -1), np.stack([-s, z, c], -1)], -2)  # body -> stab.
+    rho = np.asarray(rho, float)[..., None, None]
+    M, In = rho * C @ Mb @ C.swapaxes(-1, -2), rho * C @ Ib @ C.swapaxes(-1, -2)
+    derivs = {"X_udot": -M[..., 0, 0], "X_wdot": -M[..., 0, 2], "Z_udot": -M[..., 2, 0], "Z_wdot": -M[..., 2, 2],
+              "Y_vdot": -M[..., 1, 1]}  # fmt: skip
+    inertia = {"Ixx": In[..., 0, 0], "Iyy": In[..., 1, 1], "Izz": In[..., 2, 2], "Ixz": -In[..., 0, 2]}
+    if np.ndim(alpha0) == 0 and np.ndim(rho) == 2:
+        derivs, inertia = ({k: float(v) for k, v in x.items()} for x in (derivs, inertia))
+    return derivs, inertia

@@ -1,0 +1,142 @@
+"""The trimmed state of a lattice airplane at any flight condition, and the derivatives there.
+
+A file whose derivatives come from its vortex lattice (a `lattice` section, or a parametric `geometry`, and no
+`aero:`) is the airplane flown wherever a command puts it: at each condition (speed, Mach, altitude or density,
+mass or weight, flight-path angle, c.g.) the lattice itself finds the trim, as AVL does for a run case
+
+    CL(alpha, delta_e) = W cos(gamma) / (q_bar S),    Cm(alpha, delta_e) = 0 about that point's c.g.
+
+(``core.vlm.analyse``: Newton on the exact Jacobian; the pitch control by its role, ``core.vlm.role``), and every
+derivative is the lattice's at that trimmed state, about that c.g., at that Mach number (Prandtl-Glauert); the
+air's apparent mass is turned into that state's stability axes and scaled by its density. Nothing is held but
+what the lattice cannot know (the parametric geometry's Gilruth fuselage term and the tail lag's isolated tail
+slope, at the file's Mach number).
+
+The influence matrix depends on the geometry and the Mach number only, so the conditions of a sweep are new
+right-hand sides of a few factorisations: ``core.vlm.solver.at_mach`` solves the lattice at the distinct Mach
+numbers (or at Chebyshev nodes, interpolating to 1e-12), ``solver.moved`` puts the moment and rotation
+reference at each c.g. without a new factorisation, and the trim of every point is one batched Newton iteration.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .errors import AnalysisError
+
+CHUNK = 64  # conditions trimmed together (memory: about N x 100 floats per condition for N vortices)
+
+
+class LatticeStates(NamedTuple):
+    """A lattice airplane trimmed at n conditions: arrays (n,), SI and radians."""
+
+    coefficients: dict  # stability-axis coefficients and derivatives per rad, with the control derivatives
+    alpha: np.ndarray  # body angle of attack (of the lattice's x-axis) [rad]
+    pitch_control: tuple | None  # (name, deflection [rad] (n,)) of the control that trims, or None
+    neutral_point: np.ndarray  # station [m]
+    apparent: tuple | None  # (acceleration derivatives, inertia increments) {key: (n,)} of the air, or None
+    residual: np.ndarray  # (n, 2) |CL - target|, |Cm| left by the trim
+
+
+class _Model(NamedTuple):
+    surfaces: tuple
+    ref: object  # core.vlm.Reference at the file's c.g.
+    cd0: float
+    options: object
+    lattice: object
+    solutions: dict  # Mach number -> core.vlm.solver.Solution (the factorisations made so far)
+
+
+_MODELS: list = []  # [(estimate, _Model)]: the lattice of the airplane last flown, factorised once per Mach
+
+
+def _model(ac) -> _Model:
+    from . import sources
+    from .core import vlm
+
+    for est, model in _MODELS:
+        if est is ac.estimate:
+            return model
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    model = _Model(surfaces, ref, cd0, options, vlm.build_lattice(surfaces), {})
+    _MODELS[:] = [(ac.estimate, model)]
+    return model
+
+
+def lattice_states(ac, V, rho, m, gamma, mach, cg_aft=0.0) -> LatticeStates:
+    """The lattice airplane ``ac`` (``sources.resolve`` gave it ``estimate``) trimmed at each condition: true
+    airspeed V [m/s], density rho [kg/m^3], mass m [kg], flight-path angle gamma [rad], Mach number, and the c.g.
+    cg_aft [m] aft of the file's along the lattice's x-axis; arrays of one shape (n,) or floats."""
+    from .core.vlm import solver
+
+    model = _model(ac)
+    V, rho, m, gamma, mach, cg_aft = np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in (
+        V, rho, m, gamma, mach, cg_aft)))  # fmt: skip
+    if np.any(mach < 0) or np.any(mach >= 1):
+        bad = mach[(mach < 0) | (mach >= 1)][0]
+        raise AnalysisError(f"{ac.file}: the vortex lattice is subsonic (Prandtl-Glauert): Mach {bad:.4g} is not "
+                            "in [0, 1)")  # fmt: skip
+    ref = model.ref
+    CL = m * ac.gravity * np.cos(gamma) / (0.5 * rho * V**2 * ref.S)
+    span = (float(mach.min()), float(mach.max()))
+    parts = []
+    for start in range(0, V.size, CHUNK):
+        s = slice(start, start + CHUNK)
+        sol = solver.at_mach(model.lattice, mach[s], ref.point, model.options, span=span, cache=model.solutions)
+        point = np.stack([ref.point[0] + cg_aft[s], np.full(cg_aft[s].shape, ref.point[1]),
+                          np.full(cg_aft[s].shape, ref.point[2])], -1)  # fmt: skip
+        if np.any(cg_aft[s] != 0):
+            sol = solver.moved(sol, point)
+        parts.append(_analysed(model, sol, CL[s]))
+    return _states(ac, model, parts, rho, cg_aft)
+
+
+def _analysed(model: _Model, sol, CL):
+    from .core import vlm
+
+    return vlm.analyse(model.lattice, model.ref, mach=sol.mach, CL=CL, cd0=model.cd0, options=model.options,
+                       solution=sol)  # fmt: skip
+
+
+def _states(ac, model: _Model, parts, rho, cg_aft) -> LatticeStates:
+    """The trimmed analyses as stabcli's coefficient keys (``sources._assemble``'s for the file's condition),
+    with the parametric geometry's fuselage term and tail lag at each c.g., and the apparent mass."""
+    from .core import static
+    from .core.vlm import apparent_mass_terms, parametric, role
+    from .sources import COEFFICIENT_KEYS, CONTROL_KEYS
+
+    def joined(get):
+        return np.concatenate([np.atleast_1d(get(a)) for a in parts])
+
+    keys = [k for k in (*COEFFICIENT_KEYS, *CONTROL_KEYS) if k in parts[0].coefficients]
+    c = {k: joined(lambda a, k=k: a.coefficients[k]) for k in keys}
+    x_np = joined(lambda a: a.neutral_point)
+    alpha = joined(lambda a: a.alpha)
+    if ac.lattice is None:  # the parametric geometry: Gilruth's fuselage and the tail's downwash lag
+        cfg = ac.geometry
+        fus = static.fuselage_term(cfg)[0]
+        c["Cm_alpha"] = c["Cm_alpha"] + fus
+        x_np = x_np - cfg.c * fus / c["CL_alpha"]
+        c.update(parametric.alphadot_derivatives(cfg, cfg.x_cg + cg_aft))
+    names = list(model.lattice.controls)
+    pitch = next((n for n in names if role(n) == "elevator"), None)
+    control = (pitch, joined(lambda a: a.deflections[pitch])) if pitch is not None else None
+    apparent = None
+    if model.options.apparent_mass:
+        apparent = apparent_mass_terms(model.lattice, rho, alpha)
+    residual = np.concatenate([np.reshape(a.trim_residual, (-1, 2)) for a in parts])
+    return LatticeStates(c, alpha, control, x_np, apparent, residual)
+
+
+def mach_number(ac, V, rho, altitude):
+    """Mach number at the points: the speed over the speed of sound at the altitude (given or swept, else the
+    standard altitude of the density) [-]; arrays or floats."""
+    from .core.atmosphere import altitude_for_density, isa
+
+    h = altitude_for_density(rho) if altitude is None else altitude
+    try:
+        return V / isa(h).speed_of_sound
+    except ValueError:  # a density no standard altitude has: incompressible
+        return 0.0 * np.asarray(V, float)

@@ -1,0 +1,199 @@
+"""The trimmed state every command linearises about (issue 15): a c.g. move re-trimmed by the elevator, a lattice
+airplane flown by its own lattice at each condition, the inertias turned into the trimmed stability axes.
+
+Expected values are independent: the 747's longitudinal matrix written out here from rigid-body kinematics and
+the elevator's V^2 moment (tests/matrices.py ``lon_cg``), the numbers of the review that filed the issue (its own
+re-trimmed hand model, 3 figures), the same aircraft file written with the swept value and analysed afresh, AVL
+itself re-run at the swept speed (OptVL, the dev extra), and the inertia tensor turned with numpy.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from matrices import lon_cg
+
+from stabcli import airplane, load_aircraft, sources
+from stabcli.analysis import linear_systems
+from stabcli.core import condition
+from stabcli.core.derivatives import from_coefficients
+
+ROOT = Path(__file__).resolve().parents[2]
+TRAINER = ROOT / "tests" / "data" / "trainer-lattice.yaml"
+
+
+def roots(ac, values=None) -> dict:
+    """{motion: sorted eigenvalues} of the airplane at ``values`` (airplane.point)."""
+    p = airplane.point(ac, values or {})
+    return {s.motion: np.sort_complex(np.linalg.eigvals(s.A)) for s in linear_systems(ac, p)}
+
+
+@pytest.mark.parametrize(("a", "phugoid"), [(1.0, 0.0753), (-0.8, 0.0648)])
+def test_a_cg_move_of_the_747_is_retrimmed(b747, a, phugoid):
+    """The 747 (aircraft/747.yaml) with its c.g. 1 m aft and 0.8 m forward: the longitudinal roots are those of the
+    kinematic transfer with the elevator's V^2 moment (``lon_cg(trimmed=True)``, written out in the tests) to
+    1e-9, and the phugoid frequency the review's re-trimmed 0.0753 and 0.0648 rad/s (its 3 figures: 2e-3) where
+    the untrimmed transfer gave 0.0973 and 0.0565."""
+    ac = load_aircraft(str(ROOT / "aircraft/747.yaml"))
+    got = roots(ac, {"cg": ac.geometry.x_cg + a})["longitudinal"]
+    want = np.sort_complex(np.linalg.eigvals(lon_cg(b747, a, trimmed=True)))
+    assert np.allclose(got, want, rtol=1e-9, atol=0)
+    slow = min(got, key=abs)
+    assert abs(slow) == pytest.approx(phugoid, rel=2e-3)
+    untrimmed = min(np.linalg.eigvals(lon_cg(b747, a)), key=abs)
+    assert abs(abs(untrimmed) / phugoid - 1) > 0.1  # the model without the trim is far off
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_the_retrimmed_transfer_is_cm_u_plus_a_over_c_cl_u(seed):
+    """The issue's closed form in stability axes (c.g. a aft along the velocity): Cm_u' = Cm_u + (a/c) CL_u, and
+    Cm_alpha' = Cm_alpha + (a/c)(CL_alpha + CD) (the normal-force slope), on random coefficients."""
+    rng = np.random.default_rng(seed)
+    k = {key: float(rng.normal()) for key in ("CL_u", "Cm_u", "CL_alpha", "Cm_alpha", "CD", "CD_alpha", "CL_q")}
+    k["CL"] = 0.5
+    a, c, rho, V, S, m, g = 0.7, 3.0, 0.9, 80.0, 30.0, None, 9.81
+    m = k["CL"] * 0.5 * rho * V**2 * S / g  # the lift holds the weight
+    ref = dict(rho=rho, V=V, S=S, b=10.0, cbar=c, m=m, g=g, gamma0=0.0)
+    d = condition.trimmed_transfer(from_coefficients(k, **ref), -a, 0.0, m * g, 0.0, V)
+    moved = from_coefficients({**k, "Cm_u": k["Cm_u"] + a / c * k["CL_u"],
+                               "Cm_alpha": k["Cm_alpha"] + a / c * (k["CL_alpha"] + k["CD"])}, **ref)  # fmt: skip
+    assert d["M_u"] == pytest.approx(moved["M_u"], rel=1e-12, abs=1e-9)
+    assert d["M_w"] == pytest.approx(moved["M_w"], rel=1e-12, abs=1e-9)
+
+
+def test_a_speed_sweep_trims_the_elevator_with_the_lift(tmp_path):
+    """A coefficient file with CL_de and Cm_de flown 20 % faster: alpha and the elevator from the 2 x 2 system
+    CL_alpha da + CL_de de = dCL, Cm_alpha da + Cm_de de = 0, solved here with numpy (Etkin & Reid Sec. 2.4)."""
+    ac = load_aircraft(str(ROOT / "tests/data/citation-ce500.yaml"))
+    c = airplane.airframe(ac).coefficients
+    e = ac.controls.derivatives
+    V = 1.2 * ac.flight.speed
+    p = airplane.point(ac, {"speed": V})
+    CL = ac.mass * ac.gravity * math.cos(ac.flight.gamma0) / (0.5 * ac.flight.density * V**2 * ac.reference.area)
+    da, de = np.linalg.solve([[c["CL_alpha"], e.get("CL_de", 0.0)], [c["Cm_alpha"], e["Cm_de"]]],
+                             [CL - c["CL"], 0.0])  # fmt: skip
+    assert p.trim["elevator_change"] == pytest.approx(de, rel=1e-12)
+    assert p.trim["alpha_body"] == pytest.approx(ac.flight.alpha0 + da, rel=1e-12)
+
+
+def written(tmp_path: Path, name: str, change) -> Path:
+    """The trainer's lattice file with ``change(doc)`` applied, written anew."""
+    doc = yaml.safe_load(TRAINER.read_text(encoding="utf-8"))
+    change(doc)
+    out = tmp_path / name
+    out.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+    return out
+
+
+def flown(tmp_path, speed=None, mass=None, cg=0.0, density=None) -> tuple[dict, dict]:
+    """(roots of the sweep point, roots of the file written with those values)."""
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    values = {k: v for k, v in (("speed", speed), ("mass", mass), ("density", density)) if v is not None}
+    if cg:
+        values["cg"] = cg
+
+    def change(doc):
+        for key, value in (("speed", speed), ("density", density)):
+            if value is not None:
+                doc["flight"][key] = value
+        if mass is not None:
+            doc["mass"]["mass"] = mass
+        doc["lattice"]["reference_point"][0] += cg
+
+    other = sources.resolve(load_aircraft(str(written(tmp_path, "flown.yaml", change))))
+    return roots(ac, values), roots(other)
+
+
+@pytest.mark.parametrize("factor", [0.8, 1.25])
+def test_a_lattice_airplane_swept_in_speed_is_the_file_flown_at_that_speed(tmp_path, factor):
+    """Issue 15: the sweep point of a lattice airplane is the same file with only its speed changed, trimmed
+    and linearised afresh by the lattice (the review found the spiral 58 % off and called divergent): every root to
+    1e-9 (the same lattice solved the same way; the sweep interpolates nothing at two points)."""
+    a, b = flown(tmp_path, speed=11.0 * factor)
+    for motion in a:
+        assert np.allclose(a[motion], b[motion], rtol=1e-9, atol=1e-12), motion
+
+
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(speed=st.floats(8.0, 16.0), mass=st.floats(1.0, 1.5), cg=st.floats(-0.02, 0.02),
+       density=st.floats(0.9, 1.225))  # fmt: skip
+def test_any_sweep_point_of_a_lattice_airplane_is_the_file_with_that_value(tmp_path, speed, mass, cg, density):
+    """Property (issue 15): for any speed, mass, c.g. and density, the sweep point equals `modes` of the file with
+    those values written into it, within 1e-6 (the c.g. moved by the solver's exact change of reference point,
+    the file by a new factorisation)."""
+    a, b = flown(tmp_path, speed=speed, mass=mass, cg=cg, density=density)
+    for motion in a:
+        assert np.allclose(a[motion], b[motion], rtol=1e-6, atol=1e-9), motion
+
+
+def test_a_speed_sweep_interpolated_in_mach_keeps_the_lattice_exact():
+    """Many Mach numbers at once are interpolated between Chebyshev nodes (core.vlm.solver.at_mach): at 40
+    points from 8 to 16 m/s every point's derivatives equal a fresh solution's within 1e-9 (rel) or 1e-10."""
+    from stabcli import equilibrium
+    from stabcli.core import vlm
+
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    V = np.linspace(8.0, 16.0, 40)
+    mach = equilibrium.mach_number(ac, V, ac.flight.density, None)
+    states = equilibrium.lattice_states(ac, V, ac.flight.density, ac.mass, 0.0, mach)
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    lat = vlm.build_lattice(surfaces)
+    for i in (0, 17, 39):
+        CL = ac.mass * ac.gravity / (0.5 * ac.flight.density * V[i] ** 2 * ref.S)
+        one = vlm.scalar(vlm.analyse(lat, ref, mach=float(mach[i]), CL=CL, cd0=cd0, options=options))
+        for k, v in states.coefficients.items():
+            assert v[i] == pytest.approx(one.coefficients[k], rel=1e-9, abs=1e-10), k
+        assert states.alpha[i] == pytest.approx(one.alpha, rel=1e-10)
+
+
+def test_a_lattice_airplane_turns_its_inertias_by_the_trimmed_alpha():
+    """The trainer's lattice trims at alpha ~ 1.6 deg; its body-axis inertias are turned into those stability
+    axes (here with numpy: J_s = C J C^T, C the nose-down turn by alpha), not held at alpha = 0."""
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    alpha = ac.estimate.alpha
+    assert ac.flight.alpha0 == alpha and alpha > math.radians(0.5)
+    i = ac.inertia
+    J = np.array([[i.Ixx, 0, -i.Ixz], [0, i.Iyy, 0], [-i.Ixz, 0, i.Izz]])
+    c, s = math.cos(alpha), math.sin(alpha)
+    C = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    Js = C @ J @ C.T
+    Ixx, Iyy, Izz, Ixz = airplane.point(ac, apparent=False).inertia
+    assert (Ixx, Iyy, Izz, Ixz) == pytest.approx((Js[0, 0], Js[1, 1], Js[2, 2], -Js[0, 2]), rel=1e-12)
+
+
+@pytest.fixture(scope="module")
+def avl():
+    from stabcli.importers import optvl_run
+
+    try:
+        optvl_run.load_optvl()
+    except optvl_run.AvlUnavailable as exc:
+        pytest.skip(str(exc))
+    return optvl_run
+
+
+@pytest.mark.parametrize("speed", [8.0, 15.0])
+def test_a_lattice_speed_sweep_matches_avl_rerun_at_each_speed(avl, speed):
+    """AVL (OptVL) re-run on the trainer's surfaces at the sweep point's CL and Mach: the sweep point's trimmed
+    alpha and elevator within 1e-7 rad and every derivative within 1e-6 (the lattice equals AVL to 1e-8 on one
+    condition; here the condition is a new right-hand side of the same factorisation)."""
+    from stabcli import equilibrium
+
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    rho = ac.flight.density
+    mach = equilibrium.mach_number(ac, speed, rho, None)
+    st_ = equilibrium.lattice_states(ac, speed, rho, ac.mass, 0.0, mach)
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    CL = ac.mass * ac.gravity / (0.5 * rho * speed**2 * ref.S)
+    theirs, _ = avl.avl_analysis(surfaces, ref, mach=float(mach), CL=CL, cd0=cd0, options=options)
+    assert st_.alpha[0] == pytest.approx(theirs.alpha, abs=1e-7)
+    assert st_.pitch_control[1][0] == pytest.approx(theirs.deflections["elevator"], abs=1e-7)
+    for k, v in st_.coefficients.items():
+        if k in theirs.coefficients:
+            assert v[0] == pytest.approx(theirs.coefficients[k], rel=1e-6, abs=1e-7), k
