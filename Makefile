@@ -31,6 +31,7 @@ bench: $(VENV)/.dev  # dev: JSBSim for the simulation comparison
 	$(PY) benchmarks/sweep.py
 	$(PY) benchmarks/simulate.py
 	$(PY) benchmarks/vlm.py
+	$(PY) benchmarks/equilibrium.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache .hypothesis

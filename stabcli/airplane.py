@@ -61,6 +61,13 @@ def cg_shift(ac: Aircraft, values: dict):
     return values["cg"] - ac.geometry.x_cg if ac.geometry is not None else values["cg"]
 
 
+def cg_station(ac: Aircraft) -> float | None:
+    """The file's c.g. station [m]: the geometry's, else the lattice's moment reference (AVL's Xref), else None."""
+    if ac.geometry is not None:
+        return ac.geometry.x_cg
+    return ac.lattice.reference.point[0] if ac.lattice is not None else None
+
+
 def _stability_inertia(ac: Aircraft) -> tuple:
     """(Ixx, Iyy, Izz, Ixz) [kg m^2] in the reference stability axes; a moment the file leaves out belongs to a
     motion it has no derivatives for, and 1.0 stands in for it (as in ``analysis.dimensional_derivatives``)."""

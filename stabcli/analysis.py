@@ -256,12 +256,18 @@ def derivative_static(ac: Aircraft, x_cg: float | None = None) -> dict | None:
 
     if ac.aero is None or ac.reference is None or not ac.aero.longitudinal:
         return None
-    p = airplane.point(ac, {"cg": x_cg} if x_cg is not None else {})
+    own = airplane.cg_station(ac)
+    if x_cg is not None and own is None:
+        raise AnalysisError(f"{ac.file}: has no `geometry` or `lattice` section to place the c.g. station --cg "
+                            "on; static stability of the derivatives alone is at the file's c.g.")  # fmt: skip
+    values = {} if x_cg is None else {"cg": x_cg if ac.geometry is not None else x_cg - own}
+    p = airplane.point(ac, values)
     ds = linear.rotate_derivatives(p.derivatives, p.alpha_x) if p.alpha_x else p.derivatives
     f = 0.5 * p.rho * p.V * ac.reference.area
     c = ac.reference.chord
-    sm = static_margin(ds, c, ac.flight.alpha0)
-    station = x_cg if x_cg is not None else ac.geometry.x_cg if ac.geometry is not None else None
+    alpha = p.trim["alpha_body"] if p.trim is not None else ac.flight.alpha0
+    sm = static_margin(ds, c, alpha)
+    station = x_cg if x_cg is not None else own
     return {"static_margin": float(sm), "neutral_point": None if station is None else station + float(sm) * c,
             "cm_alpha": ds.get("M_w", 0.0) / (f * c), "cn_alpha": -ds.get("Z_w", 0.0) / f}  # fmt: skip
 
@@ -273,7 +279,7 @@ def static_stability(ac: Aircraft, x_cg: float | None = None) -> StaticResult:
     from .model.aircraft import flight_mach
 
     derivs = derivative_static(ac, x_cg)
-    if ac.geometry is None and (derivs is None or x_cg is not None):
+    if ac.geometry is None and (derivs is None or (x_cg is not None and derivs["neutral_point"] is None)):
         raise AnalysisError(
             f"{ac.file}: has no `geometry` section" + ("" if x_cg is None else " (for the c.g. station --cg)") +
             "; static stability needs one, or derivatives with `reference:`"

@@ -197,3 +197,25 @@ def test_a_lattice_speed_sweep_matches_avl_rerun_at_each_speed(avl, speed):
     for k, v in st_.coefficients.items():
         if k in theirs.coefficients:
             assert v[0] == pytest.approx(theirs.coefficients[k], rel=1e-6, abs=1e-7), k
+
+
+@pytest.mark.parametrize("cg", [None, 0.16])
+def test_static_of_a_lattice_file_gives_avls_neutral_point(avl, cg):
+    """`static` of the trainer's lattice file (its own c.g., and --cg 0.16 m): AVL's neutral point Xnp (OptVL, at
+    the file's condition and that c.g.) within 0.2 % of the chord, the issue's tolerance (the derivatives' margin
+    uses the normal-force slope CL_alpha + CD where AVL's uses CL_alpha: measured 0.05 % of c apart)."""
+    from stabcli import equilibrium
+    from stabcli.analysis import static_stability
+
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    r = static_stability(ac, cg)
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    if cg is not None:
+        ref = ref._replace(point=(cg, *ref.point[1:]))
+    rho, V = ac.flight.density, ac.flight.speed
+    CL = ac.mass * ac.gravity / (0.5 * rho * V**2 * ref.S)
+    mach = equilibrium.mach_number(ac, V, rho, None)
+    theirs, _ = avl.avl_analysis(surfaces, ref, mach=float(mach), CL=CL, cd0=cd0, options=options)
+    assert r.derivatives["neutral_point"] == pytest.approx(theirs.neutral_point, abs=0.002 * ref.c)
+    assert r.derivatives["static_margin"] == pytest.approx((theirs.neutral_point - ref.point[0]) / ref.c,
+                                                            abs=0.002)  # fmt: skip

@@ -272,14 +272,16 @@ def loads(sol: Solution, u, delta):
     u = np.asarray(u, float)
     delta = np.asarray(delta, float)
     K = lat.dnormal.shape[-1]
-    Gu = sol.G_u + np.einsum("...nkq,...q->...nk", sol.G_du, delta)  # (..., N, 6)
-    gam = np.einsum("...nk,...k->...n", Gu, u)
-    dgam = np.concatenate([Gu, np.einsum("...nkq,...k->...nq", sol.G_du, u)], axis=-1)  # (..., N, 6+K)
+    # contractions over the state and control axes as batched matrix products (BLAS, not einsum's loops)
+    col_d, col_u = delta[..., None, :, None], u[..., None, :, None]
+    Gu = sol.G_u + (sol.G_du @ col_d)[..., 0]  # (..., N, 6)
+    gam = (Gu @ u[..., :, None])[..., 0]
+    dgam = np.concatenate([Gu, (sol.G_du.swapaxes(-1, -2) @ col_u)[..., 0]], axis=-1)  # (..., N, 6+K)
     E = _state_fields(sol, lat.rv)  # (..., N, 3, 6)
     # the induced velocity W Gamma and its derivatives, from the products W G kept by ``solve``
-    WGu = sol.WG_u + np.einsum("...nckq,...q->...nck", sol.WG_du, delta)  # (..., N, 3, 6)
-    v = np.einsum("...nck,...k->...nc", E + WGu, u)
-    dv = np.concatenate([E + WGu, np.einsum("...nckq,...k->...ncq", sol.WG_du, u)], axis=-1)  # (..., N, 3, 6+K)
+    WGu = sol.WG_u + (sol.WG_du @ col_d[..., None, :, :])[..., 0]  # (..., N, 3, 6)
+    v = ((E + WGu) @ col_u)[..., 0]
+    dv = np.concatenate([E + WGu, (sol.WG_du.swapaxes(-1, -2) @ col_u[..., None, :, :])[..., 0]], axis=-1)
     g = lat.rv2 - lat.rv1
     f = 2 * gam[..., None] * cross(v, g)  # (..., N, 3)
     df = 2 * dgam[..., None, :] * cross(v, g)[..., None] + 2 * gam[..., None, None] * cross(dv, g[..., None], -2)
