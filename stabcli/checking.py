@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from . import analysis, report
+from . import analysis
 from .errors import AnalysisError
 from .model.aircraft import Aircraft
+from .report.static import static_dict, trim_dict
 
 
 class Row(NamedTuple):
@@ -64,7 +65,7 @@ def check(ac: Aircraft, strict: bool = False) -> list[Row]:
             except AnalysisError as exc:
                 rows.append(Row(ac.file, section, None, None, None, None, False, str(exc)))
     found = {m.name: m for m in results["modes"].modes} if "modes" in results else {}
-    documents = {"static": report.static_dict, "trim": report.trim_dict}  # their keys are the expected fields
+    documents = {"static": static_dict, "trim": trim_dict}  # their keys are the expected fields
     reported = set()
     for e in ac.expect.items:
         if e.section not in results:

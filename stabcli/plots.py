@@ -172,7 +172,7 @@ def root_locus(points, ac, path: str, force: bool = False) -> None:
     (values, modes, static, trim) as report.sweep_points gives them. Each mode's roots are joined along the
     first swept variable, one curve per value of the others (told apart by line style); the ends of each curve
     and a few points between are labelled with the first variable's value, in the file's units."""
-    from .report import sweep_file_unit, sweep_value_unit
+    from .report.sweep import sweep_file_unit, sweep_value_unit
 
     plt = _pyplot()
     names = list(points[0][0]) if points else []

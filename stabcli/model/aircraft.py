@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 from ..errors import InputError, Problem
 from . import spec as S
 from .states import StateSpace, parse_state_space
 from .yamlload import Document, dotted, load_yaml
+
+if TYPE_CHECKING:  # annotations only: the `lattice` section's module is imported when a file has one
+    from .lattice import LatticeModel
 
 G_SI = 9.80665  # m/s^2, standard gravity
 # Plausibility (warnings, not errors): beyond these a value is almost surely a unit or typing slip
@@ -92,16 +95,6 @@ class Aircraft(NamedTuple):
     lattice: LatticeModel | None = None  # the `lattice` section: AVL-style surfaces for core.vlm
     planform: object = None  # core.vlm.parametric.Planform: the geometry section's lattice extras (taper, fin)
     estimate: object = None  # sources.Estimate: the lattice's derivatives, when `aero` came from it
-
-
-class LatticeModel(NamedTuple):
-    """The `lattice` section in SI: surfaces (core.vlm.Surface), the reference (S, b, c, moment point, geometry
-    axes: x aft, y right, z up), profile drag, modelling switches (core.vlm.Options)."""
-
-    surfaces: tuple
-    reference: object  # core.vlm.Reference
-    cd0: float
-    options: object  # core.vlm.Options
 
 
 class Controls(NamedTuple):

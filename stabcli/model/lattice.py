@@ -7,8 +7,19 @@ every problem is located and reported with the rest of the file's.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 from . import spec as S
+
+
+class LatticeModel(NamedTuple):
+    """The `lattice` section in SI: surfaces (core.vlm.Surface), the reference (S, b, c, moment point, geometry
+    axes: x aft, y right, z up), profile drag, modelling switches (core.vlm.Options)."""
+
+    surfaces: tuple
+    reference: object  # core.vlm.Reference
+    cd0: float
+    options: object  # core.vlm.Options
 
 
 def planform(conv, cfg):
@@ -129,8 +140,6 @@ def lattice(conv, reference, geometry):
     ref = vlm.Reference(reference.area, reference.span, reference.chord, tuple(point))
     options = vlm.Options(top.get("vortex_core", True), top.get("core_chord", 0.0), top.get("core_width", 2.0),
                           top.get("trailing_leg_forces", False), top.get("apparent_mass", True))  # fmt: skip
-    from .aircraft import LatticeModel
-
     return LatticeModel(tuple(surfaces), ref, top.get("cd0", 0.0), options)
 
 

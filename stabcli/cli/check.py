@@ -1,0 +1,79 @@
+"""`stabcli check`: every file against its `expect:` block (CI regression)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .common import (
+    NOT_WRITTEN,
+    FilesArgument,
+    Format,
+    FormatOption,
+    _input_errors,
+    _load_all,
+    _refuse_existing,
+    _show,
+    app,
+)
+
+
+@app.command()
+def check(
+    files: FilesArgument,
+    format: FormatOption = Format.table,
+    junit: Annotated[Path | None, typer.Option(help="Also write a JUnit XML report here (CI systems).")] = None,
+    update: Annotated[bool, typer.Option("--update", help="Write the values found into the files' expect blocks, "
+                                                          "keeping comments and layout; diff on stderr.")] = False,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="Show what --update would change (the diff, on "
+                                                            "stderr) without writing it.")] = False,
+    strict: Annotated[bool, typer.Option("--strict", help="A file without an `expect:` block fails (exit 1) "
+                                                          "instead of passing unchecked.")] = False,
+):  # fmt: skip
+    """CI regression: does every file still meet its `expect:` block? Exit 1 when any value does not.
+
+    With --update the values found are written in and the files checked again: exit 1 if anything still fails
+    (a missing mode, an analysis that cannot be done), so a re-baseline cannot hide a failure."""
+    from .. import checking
+    from ..report.check import check_csv, check_json, check_markdown, check_summary, check_table, junit_xml
+
+    _refuse_existing(True, junit)
+    aircraft = _load_all(files)
+    rows = [row for ac in aircraft for row in checking.check(ac, strict)]
+    if update or dry_run:
+        from ..files import write_atomic
+
+        written = []
+        for ac in aircraft:
+            plan = checking.planned_update(ac.file, rows)
+            if plan is None:
+                continue
+            print(plan.diff, end="", file=sys.stderr)
+            if dry_run:
+                print(f"would update {len(plan.changes)} expected values in {ac.file} (--dry-run: not written)",
+                      file=sys.stderr)  # fmt: skip
+                continue
+            _input_errors(write_atomic, plan.file, plan.data, outcome=NOT_WRITTEN)
+            print(f"updated {len(plan.changes)} expected values in {ac.file}", file=sys.stderr)
+            written.append(ac.file)
+        if written:  # check again what was written: what could not be updated still fails
+            again = dict(zip(written, _load_all([Path(f) for f in written]), strict=True))
+            rows = [row for ac in aircraft for row in checking.check(again.get(ac.file, ac), strict)]
+    if junit is not None:
+        from ..files import write_atomic
+
+        _input_errors(write_atomic, str(junit), junit_xml(rows).encode("utf-8"), outcome=NOT_WRITTEN)
+    if format is Format.table:
+        _show(check_table(rows))
+        print(check_summary(rows))
+    elif format is Format.json:
+        print(check_json(rows))
+    elif format is Format.markdown:
+        print(check_markdown(rows))
+    else:
+        sys.stdout.write(check_csv(rows))
+    if not all(r.ok for r in rows):
+        raise typer.Exit(1)

@@ -1,0 +1,210 @@
+"""The app and what the commands share: the options every command has, loading the files, the error
+boundaries (exit 2 for bad input, 3 for an analysis that cannot be done), refusing output files, and printing."""
+
+from __future__ import annotations
+
+import sys
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .. import __version__
+
+HELP = {"help_option_names": ["-h", "--help"]}
+
+
+def _new_app() -> typer.Typer:
+    # add_completion=False: typer's --install-completion would import its completion machinery at every start;
+    # `stabcli completion SHELL` prints the script instead (click answers completions through _STABCLI_COMPLETE)
+    return typer.Typer(
+        add_completion=False,
+        context_settings=HELP,
+        no_args_is_help=True,
+        rich_markup_mode=None,
+        pretty_exceptions_enable=False,
+        help="Aircraft stability analysis from a YAML aircraft file (see aircraft/ for examples).",
+    )
+
+
+app = _new_app()
+
+
+class Format(StrEnum):
+    table = "table"
+    json = "json"
+    markdown = "markdown"
+    csv = "csv"
+
+
+FormatOption = Annotated[Format, typer.Option("--format", "-f", help="Output format.")]
+FilesArgument = Annotated[
+    list[Path], typer.Argument(help="Aircraft YAML files.", metavar="FILE...", show_default=False)
+]
+OutputOption = Annotated[Path | None, typer.Option("--output", "-o", help="File to write (default: stdout).")]
+ForceOption = Annotated[bool, typer.Option("--force", help="Replace the output file if it exists.")]
+DimensionlessOption = Annotated[bool, typer.Option("--dimensionless", help="Also show mu, i_xx, i_yy, i_zz.")]
+ArrayOption = Annotated[
+    bool, typer.Option("--json-array", help="JSON: an array even for one file (default: an object for one file).")
+]
+
+
+def _version(value: bool):
+    if value:
+        print(f"stabcli {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool,
+        typer.Option("--version", callback=_version, is_eager=True, help="Show the version and exit."),
+    ] = False,
+):
+    pass
+
+
+def _load_all(files: list[Path]):
+    """Load every file; report every problem of every file at once (exit 2) before anything is printed."""
+    from ..errors import InputError
+    from ..model.aircraft import load_aircraft
+
+    loaded, problems = [], []
+    for f in files:
+        try:
+            loaded.append(load_aircraft(str(f)))
+        except InputError as exc:
+            problems.extend(exc.problems)
+    if problems:
+        _fail_input(problems)
+    for w in (w for ac in loaded for w in ac.warnings):  # likely unit slips: told, not refused (never on stdout)
+        print(f"warning: {w}", file=sys.stderr)
+    if not any(ac.aero is None and (ac.lattice is not None or ac.geometry is not None) for ac in loaded):
+        return loaded
+    from .. import sources  # a geometry without derivatives: the lattice gives them
+
+    return [_analyse(sources.resolve, ac) for ac in loaded]
+
+
+def _fail_input(problems, outcome: str = "nothing was analysed"):
+    from ..report.common import problems_text
+
+    print(problems_text(problems, outcome), file=sys.stderr)
+    raise typer.Exit(2)
+
+
+def _refuse_existing(force: bool, *paths: Path | None):
+    """Before any work: every output file that cannot be written (no such folder, no permission) or that exists
+    already (without --force) is refused, all at once, and one path given for two outputs is a usage error."""
+    from ..errors import Problem
+    from ..files import unwritable
+
+    given = [p for p in paths if p is not None]
+    if len({p.resolve() for p in given}) < len(given):
+        raise typer.BadParameter("one file given for two outputs", param_hint="--output/--plot")
+    refused = [problem for p in given if (problem := unwritable(str(p))) is not None]
+    if not force:
+        hint = "use --force to replace it"
+        refused += [Problem(str(p), "exists already; not overwritten", hint=hint) for p in given if p.is_file()]
+    if refused:
+        _fail_input(refused, "nothing was analysed or written")
+
+
+def _picture(path: Path | None):
+    """Before any work: a picture file whose format matplotlib cannot write is a usage error (exit 2), matplotlib
+    missing exit 3."""
+    if path is not None:
+        from .. import plots
+
+        _input_errors(_analyse, plots.check_format, str(path), outcome="nothing was analysed or written")
+
+
+def _analyse(fn, *args, **kwargs):
+    """fn(...); an AnalysisError exits 3 with its message, a UsageError (what was asked is not possible) 2."""
+    from ..errors import AnalysisError, UsageError
+
+    try:
+        return fn(*args, **kwargs)
+    except (AnalysisError, UsageError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        raise typer.Exit(2 if isinstance(exc, UsageError) else 3) from None
+
+
+def _console():
+    """The terminal. No emoji codes or automatic highlighting: our tables need neither, and they cost ~5 ms.
+    As wide as COLUMNS says, else as the terminal; output that goes to a file or a CI log is 120 columns wide."""
+    import os
+
+    from rich.console import Console
+
+    columns = os.environ.get("COLUMNS", "")
+    width = int(columns) if columns.isdigit() and int(columns) > 0 else None if sys.stdout.isatty() else 120
+    return Console(highlight=False, emoji=False, width=width)
+
+
+def _show(renderables):
+    """Print rich renderables on stdout: a table wider than the terminal as records (``report.stacked``), no
+    trailing spaces, and ASCII names (omega_n, zeta, +/-) where stdout cannot encode the symbols (cp1252)."""
+    from rich.table import Table
+
+    from ..report.common import ascii_renderable, encodable, stacked, strip_trailing
+
+    console = _console()
+    wide = console.options.update(max_width=1_000)  # to measure a table's natural width
+    ascii_only = not encodable(sys.stdout)
+    for r in renderables:
+        r = ascii_renderable(r) if ascii_only else r
+        narrow = isinstance(r, Table) and console.measure(r, options=wide).maximum > console.width
+        with console.capture() as captured:
+            for x in stacked(r) if narrow else [r]:  # a table wider than the terminal: as records
+                console.print(x)
+        sys.stdout.write(strip_trailing(captured.get()))
+
+
+def _emit(format: Format, reports: list[tuple[str, str, list]], docs: list[dict], array: bool = False):
+    """Print key-value reports [(title, file, sections)] in the chosen format; JSON and CSV (the JSON flattened,
+    SI) from ``docs``."""
+    from ..report.common import docs_csv, sections_markdown, sections_tables, to_json
+
+    if format is Format.json:
+        print(to_json(docs, array))
+    elif format is Format.csv:
+        sys.stdout.write(docs_csv(docs))
+    elif format is Format.markdown:
+        print("\n".join(sections_markdown(f"{title} ({file})", sections) for title, file, sections in reports))
+    else:
+        _show(r for title, file, sections in reports for r in sections_tables(f"{title}  {file}", sections))
+
+
+def _progress_bar():
+    """A progress bar on stderr (stdout carries the results) that disappears when done."""
+    from rich.console import Console
+    from rich.progress import Progress
+
+    return Progress(transient=True, console=Console(stderr=True))
+
+
+def _write_output(text: str, output: Path | None, force: bool):
+    if output is None:
+        sys.stdout.write(text)
+        return
+    from ..files import write_atomic
+
+    write_atomic(str(output), text.encode("utf-8"), force=force)
+    print(f"wrote {output}", file=sys.stderr)
+
+
+NOT_WRITTEN = "it was not written"
+
+
+def _input_errors(fn, *args, outcome: str = "nothing was analysed"):
+    """Run fn; an InputError (e.g. an output file that appeared since ``_refuse_existing`` looked) is reported
+    like a bad input file (exit 2), the summary ending with ``outcome``."""
+    from ..errors import InputError
+
+    try:
+        return fn(*args)
+    except InputError as exc:
+        _fail_input(exc.problems, outcome)

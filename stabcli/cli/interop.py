@@ -1,0 +1,151 @@
+"""`stabcli import avl`, `import jsbsim` and `export avl`: other tools' models in and out."""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .common import (
+    HELP,
+    NOT_WRITTEN,
+    ForceOption,
+    OutputOption,
+    _analyse,
+    _fail_input,
+    _input_errors,
+    _load_all,
+    _refuse_existing,
+    _write_output,
+    app,
+)
+
+import_app = typer.Typer(
+    no_args_is_help=True, context_settings=HELP, help="Bring other tools' models in as stabcli aircraft files."
+)
+app.add_typer(import_app, name="import")
+
+
+@import_app.command("avl")
+def import_avl(
+    avl_file: Annotated[Path, typer.Argument(help="AVL's geometry (.avl) or its ST output.", metavar="FILE")],
+    mass: Annotated[Path | None, typer.Option(help="AVL .mass file (mass, c.g., inertia, units).")] = None,
+    run: Annotated[Path | None, typer.Option(help="AVL .run file (velocity, density, gravity, CL, CDo).")] = None,
+    case: Annotated[int, typer.Option(help="Run case of the .run file.", min=1)] = 1,
+    speed: Annotated[
+        float | None, typer.Option(help="True airspeed of the AVL run [m/s] (an ST output has none).")
+    ] = None,
+    density: Annotated[float | None, typer.Option(help="Air density [kg/m^3] (default: the .mass rho).")] = None,
+    name: Annotated[str | None, typer.Option(help="Name for the aircraft file.")] = None,
+    output: OutputOption = None,
+    force: ForceOption = False,
+):
+    """AVL files to a stabcli aircraft file: a geometry (.avl, with --mass and --run) becomes a `lattice`
+    section; an ST output (and its .mass file) becomes derivatives. The conversions are recorded in it."""
+    from ..importers import avl
+    from ..model.yamlload import read_text
+
+    _refuse_existing(force, output)
+
+    def text(path: Path) -> str:
+        return _input_errors(read_text, str(path))
+
+    body = text(avl_file)
+    geometry = avl_file.suffix.lower() == ".avl" or (
+        "Stability-axis derivatives" not in body and re.search(r"(?im)^\s*SURF", body) is not None
+    )
+    where = {"st": str(avl_file)}
+    try:
+        m = avl.parse_mass(text(mass)) if mass is not None else None
+        if geometry:
+            from ..importers import avl_geometry
+
+            where["st"] = str(run) if run is not None else str(avl_file)
+            cases = avl_geometry.parse_run(text(run), str(run)) if run is not None else None
+            chosen = None
+            if cases is not None:
+                chosen = next((c for c in cases if c["number"] == case), None)
+                if chosen is None:
+                    raise avl.AvlError(f"no run case {case} (found {', '.join(str(c['number']) for c in cases)})",
+                                       1, str(run))  # fmt: skip
+            where["st"] = str(avl_file)
+            parsed = avl_geometry.parse_avl(body, str(avl_file), str(avl_file.parent))
+            base = str((output or Path("x")).resolve().parent)
+            yaml_text = avl_geometry.to_yaml(parsed, m, chosen, name=name or parsed["title"] or avl_file.stem,
+                                             source=f"AVL geometry {avl_file.name}", airfoil_base=base,
+                                             avl_folder=str(avl_file.parent))  # fmt: skip
+        else:
+            st = avl.parse_st(body, str(avl_file))
+            yaml_text = avl.to_yaml(st, m, name=name or avl_file.stem, source=f"AVL output {avl_file.name}",
+                                    density=density, speed=speed)  # fmt: skip
+    except avl.AvlError as exc:
+        from ..errors import Problem
+
+        file = exc.source or (str(mass) if mass is not None and exc.line is not None else where["st"])
+        _fail_input([Problem(file, exc.message, line=exc.line)])
+    _input_errors(_write_output, yaml_text, output, force, outcome=NOT_WRITTEN)
+
+
+export_app = typer.Typer(no_args_is_help=True, help="Write a stabcli aircraft in other tools' formats.")
+app.add_typer(export_app, name="export")
+
+
+@export_app.command("avl")
+def export_avl(
+    file: Annotated[Path, typer.Argument(help="Aircraft YAML file with a `lattice` or `geometry` section.")],
+    output: Annotated[
+        Path, typer.Option("--output", "-o", help="The .avl file; .mass and .run go beside it.")
+    ] = ...,
+    force: ForceOption = False,
+):
+    """The aircraft's lattice as AVL files (.avl, and .mass and .run when the file has mass and flight), so
+    that AVL can be run on the same model."""
+    from ..importers import avl_geometry
+
+    outputs = [output, output.with_suffix(".mass"), output.with_suffix(".run")]
+    _refuse_existing(force, *outputs)
+    (ac,) = _load_all([file])
+    try:
+        texts = avl_geometry.export(ac, str(output))
+    except ValueError as exc:
+        from ..errors import Problem
+
+        _fail_input([Problem(str(file), str(exc), hint="add a `lattice:` or `geometry:` section")])
+    for path, text in zip(outputs, texts[:3], strict=True):
+        if text is not None:
+            _input_errors(_write_output, text, path, force, outcome=NOT_WRITTEN)
+    for note in texts[3]:
+        print(f"note: {note}", file=sys.stderr)
+
+
+@import_app.command("jsbsim")
+def import_jsbsim(
+    aircraft: Annotated[str, typer.Argument(help="JSBSim aircraft name, e.g. c172x or B747.")],
+    altitude: Annotated[float, typer.Option(help="Altitude above sea level [ft].")] = ...,
+    speed: Annotated[float | None, typer.Option(help="True airspeed [kt]; or --mach.")] = None,
+    mach: Annotated[float | None, typer.Option(help="Mach number; or --speed.")] = None,
+    gamma: Annotated[float, typer.Option(help="Flight-path angle [deg].")] = 0.0,
+    root: Annotated[Path | None, typer.Option(help="JSBSim root folder (default: the package's own).")] = None,
+    name: Annotated[str | None, typer.Option(help="Name for the aircraft file.")] = None,
+    output: OutputOption = None,
+    force: ForceOption = False,
+):
+    """Trim a JSBSim aircraft and linearize it (FGLinearization) into a `state_space` file (needs `jsbsim`)."""
+    from ..importers import jsbsim
+
+    _refuse_existing(force, output)
+    if (speed is None) == (mach is None):
+        raise typer.BadParameter("give exactly one of --speed and --mach", param_hint="--speed/--mach")
+    try:
+        model = _analyse(jsbsim.linear_model, aircraft, altitude_ft=altitude, speed_kts=speed, mach=mach,
+                         gamma_deg=gamma, root=None if root is None else str(root))  # fmt: skip
+    except ValueError as exc:  # the flight condition asked for (linear_model checks it before starting JSBSim)
+        raise typer.BadParameter(str(exc), param_hint="--altitude/--speed/--mach/--gamma") from None
+    except ImportError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        raise typer.Exit(3) from None
+    text = jsbsim.to_yaml(model, name=name or f"{aircraft} (JSBSim linearization)")
+    _input_errors(_write_output, text, output, force, outcome=NOT_WRITTEN)

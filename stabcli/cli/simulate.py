@@ -1,0 +1,202 @@
+"""`stabcli linearize`, `linear` and `simulate`: the linear model and the nonlinear 6-DOF one."""
+
+from __future__ import annotations
+
+import math
+import sys
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .common import (
+    NOT_WRITTEN,
+    ArrayOption,
+    FilesArgument,
+    ForceOption,
+    Format,
+    FormatOption,
+    OutputOption,
+    _analyse,
+    _emit,
+    _input_errors,
+    _load_all,
+    _picture,
+    _progress_bar,
+    _refuse_existing,
+    _show,
+    _write_output,
+    app,
+)
+
+
+@app.command()
+def linearize(files: FilesArgument, format: FormatOption = Format.table, json_array: ArrayOption = False):
+    """Numerical linearization of the nonlinear 6-DOF model, compared with the analytic linear model."""
+    from .. import analysis
+    from ..report.common import sections_markdown, to_json
+    from ..report.modes import modes_csv, modes_markdown, modes_tables
+    from ..report.simulate import linearize_columns, linearize_dict, linearize_section, linearize_table
+
+    aircraft = _load_all(files)
+    results = [_analyse(analysis.linearize, ac) for ac in aircraft]
+    if format is Format.json:
+        print(to_json([linearize_dict(r) for r in results], json_array))
+        return
+    if format is Format.csv:  # the modes, and how well the linearization agrees (per file)
+        sys.stdout.write(modes_csv([r.modes for r in results], extra=linearize_columns(results)))
+        return
+    if format is Format.markdown:
+        print(modes_markdown([r.modes for r in results]))
+        print("\n".join(sections_markdown("numerical linearization", [linearize_section(r)])
+                        for r in results))  # fmt: skip
+        return
+    _show(x for r in results for x in [*modes_tables([r.modes]), linearize_table(r)])
+
+
+class LinearFormat(StrEnum):
+    table = "table"
+    json = "json"
+    markdown = "markdown"
+    csv = "csv"
+    mat = "mat"
+
+
+@app.command()
+def linear(
+    files: FilesArgument,
+    format: Annotated[LinearFormat, typer.Option("--format", "-f", help="Output format (mat: MATLAB, needs "
+                                                 "--output; default mat for an --output ending .mat).")] = None,
+    output: OutputOption = None,
+    force: ForceOption = False,
+    json_array: ArrayOption = False,
+):  # fmt: skip
+    """The linear model: A and B (inputs from the file's `controls:`), state and input names and units, SI.
+
+    For MATLAB: `stabcli linear FILE -o model.mat`, then `ss(longitudinal.A, longitudinal.B, eye(4), 0)`."""
+    from .. import statespace
+    from ..report.common import to_json
+    from ..report.simulate import linear_csv, linear_dict, linear_markdown, linear_mat, linear_tables
+
+    if format is None:
+        format = LinearFormat.mat if output is not None and output.suffix.lower() == ".mat" else LinearFormat.table
+    if format is LinearFormat.mat and (output is None or len(files) != 1):
+        raise typer.BadParameter("a .mat file holds one file's model: give one FILE and --output FILE.mat",
+                                 param_hint="--format mat")  # fmt: skip
+    _refuse_existing(force, output)
+    aircraft = _load_all(files)
+    models = [_analyse(statespace.linear_model, ac) for ac in aircraft]
+    if format is LinearFormat.mat:
+        from ..files import write_atomic
+
+        data = linear_mat(models[0])
+        _input_errors(lambda: write_atomic(str(output), data, force=force), outcome=NOT_WRITTEN)
+        print(f"wrote {output}", file=sys.stderr)
+        return
+    if format is LinearFormat.table and output is None:
+        _show(x for m in models for x in linear_tables(m))
+        return
+    text = {
+        LinearFormat.json: lambda: to_json([linear_dict(m) for m in models], json_array) + "\n",
+        LinearFormat.csv: lambda: linear_csv(models),
+        LinearFormat.markdown: lambda: linear_markdown(models) + "\n",
+        LinearFormat.table: lambda: linear_markdown(models) + "\n",  # a table into a file: Markdown
+    }[format]()
+    _input_errors(_write_output, text, output, force, outcome=NOT_WRITTEN)
+
+
+def _quantity(text: str, what: str, kind: str) -> float:
+    """'2deg', '5deg/s', '-3 ft/s', '1s' -> SI, for a quantity of ``kind`` ('angle', 'rate', 'velocity', 'time').
+    Angles and rates need their unit (a bare 2 would be 2 rad = 114.6 deg); a bare velocity is m/s, a time s."""
+    import re
+
+    from ..model.states import UNITS
+
+    units = {**UNITS, "time": {"s": 1.0}}[kind]
+    m = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([a-z/]*)\s*", text)
+    if m and m.group(2) == "" and kind in ("angle", "rate"):
+        x, unit = float(m.group(1)), "rad" if kind == "angle" else "rad/s"
+        raise typer.BadParameter(
+            f"{text!r}: {'an angle' if kind == 'angle' else 'a rate'} needs its unit, e.g. "
+            f"{m.group(1)}{'deg' if kind == 'angle' else 'deg/s'} "
+            f"(a bare number would be {x:g} {unit} = {math.degrees(x):.4g} {unit.replace('rad', 'deg')})",
+            param_hint=what,
+        )
+    if not m or m.group(2) not in {**units, "": 1.0}:
+        raise typer.BadParameter(f"{text!r}: expected a number with a unit of {kind} ({', '.join(units)})",
+                                 param_hint=what)  # fmt: skip
+    return float(m.group(1)) * units.get(m.group(2), 1.0)
+
+
+def _input(text: str):
+    """CONTROL:SHAPE:AMPLITUDE:DURATION[:START], e.g. elevator:doublet:2deg:1s."""
+    from ..core.simulate import CONTROLS, Input
+
+    parts = text.split(":")
+    if len(parts) not in (4, 5) or parts[0] not in CONTROLS or parts[1] not in ("step", "pulse", "doublet"):
+        raise typer.BadParameter(
+            f"{text!r}: expected CONTROL:SHAPE:AMPLITUDE:DURATION[:START], CONTROL one of {', '.join(CONTROLS)}, "
+            "SHAPE step, pulse or doublet",
+            param_hint="--input",
+        )
+    values = [_quantity(p, "--input", k) for p, k in zip(parts[2:], ("angle", "time", "time"), strict=False)]
+    return Input(parts[0], parts[1], *values)
+
+
+PERTURBABLE = ("alpha", "beta", "V", "u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
+ANGLES = ("alpha", "beta", "phi", "theta", "psi")
+
+
+@app.command()
+def simulate(
+    file: Annotated[Path, typer.Argument(help="Aircraft YAML file.", metavar="FILE", show_default=False)],
+    duration: Annotated[float, typer.Option(help="Simulated time [s].", min=0.0)] = 60.0,
+    dt: Annotated[float, typer.Option(help="Fixed RK4 step [s].", min=1e-5, max=1.0)] = 0.01,
+    rate: Annotated[float, typer.Option(help="Output rate [1/s].", min=1e-3)] = 10.0,
+    input: Annotated[list[str] | None, typer.Option("--input", help="CONTROL:SHAPE:AMPLITUDE:DURATION[:START], "
+                                                    "e.g. elevator:doublet:2deg:1s.")] = None,
+    perturb: Annotated[list[str] | None, typer.Option(help="STATE=VALUE on the trimmed state, e.g. alpha=2deg, "
+                                                      "p=5deg/s, V=3m/s.")] = None,
+    attitude: Annotated[str, typer.Option(help="euler or quaternion (needed through theta = 90 deg).")] = "euler",
+    output: OutputOption = None,
+    force: ForceOption = False,
+    plot: Annotated[Path | None, typer.Option(help="Time history as an image (the `plot` extra).")] = None,
+    format: FormatOption = Format.table,
+):  # fmt: skip
+    """Nonlinear 6-DOF response from trimmed level flight to control inputs and initial perturbations."""
+    from .. import analysis
+    from ..report.simulate import simulation_csv, simulation_dict, simulation_sections
+
+    if attitude not in ("euler", "quaternion"):
+        raise typer.BadParameter("euler or quaternion", param_hint="--attitude")
+    inputs = [_input(i) for i in input or []]
+    changes = {}
+    for p in perturb or []:
+        name, _, value = p.partition("=")
+        if name not in PERTURBABLE or not value:
+            raise typer.BadParameter(f"{p!r}: expected STATE=VALUE with STATE one of {', '.join(PERTURBABLE)}",
+                                     param_hint="--perturb")  # fmt: skip
+        kind = "angle" if name in ANGLES else "rate" if name in "pqr" else "velocity"
+        changes[name] = _quantity(value, f"--perturb {name}", kind)
+    _refuse_existing(force, output, plot)
+    _picture(plot)
+    (ac,) = _load_all([file])
+    if duration / dt < 50_000:
+        r = _analyse(analysis.simulate, ac, inputs, changes, duration, dt, rate, attitude)
+    else:  # a long run: a progress bar
+        with _progress_bar() as bar:
+            task = bar.add_task("simulating", total=1.0)
+            r = _analyse(analysis.simulate, ac, inputs, changes, duration, dt, rate, attitude,
+                         lambda x: bar.update(task, completed=x))  # fmt: skip
+    if output is not None:
+        _input_errors(_write_output, simulation_csv(r), output, force, outcome=NOT_WRITTEN)
+    if plot is not None:
+        from .. import plots
+
+        _input_errors(_analyse, plots.time_history, r, str(plot), force, outcome=NOT_WRITTEN)
+    if format is Format.csv:  # the time history itself (unless it went to --output)
+        if output is None:
+            sys.stdout.write(simulation_csv(r))
+    else:
+        _emit(format, [(r.name, r.file, simulation_sections(r))], [simulation_dict(r)])

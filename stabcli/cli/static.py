@@ -1,0 +1,168 @@
+"""`stabcli static`, `derivatives`, `trim` and `scale`: the static analyses of a file."""
+
+from __future__ import annotations
+
+import sys
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .common import (
+    ArrayOption,
+    DimensionlessOption,
+    FilesArgument,
+    Format,
+    FormatOption,
+    _analyse,
+    _emit,
+    _load_all,
+    _show,
+    app,
+)
+
+
+def _length(ac, x):
+    """A length given on the command line in the file's units, in metres."""
+    from ..model.spec import LENGTH
+
+    return None if x is None else x * LENGTH.factor(ac.units)
+
+
+@app.command()
+def static(
+    files: FilesArgument,
+    format: FormatOption = Format.table,
+    cg: Annotated[float | None, typer.Option(help="c.g. station, in the file's length unit.")] = None,
+    dimensionless: DimensionlessOption = False,
+    json_array: ArrayOption = False,
+):
+    """Static stability: neutral point, static margin, and what each component contributes."""
+    from .. import analysis
+    from ..report.common import dimensionless_section
+    from ..report.static import static_dict, static_sections
+
+    aircraft = _load_all(files)
+    results = [_analyse(analysis.static_stability, ac, _length(ac, cg)) for ac in aircraft]
+    reports, docs = [], []
+    for ac, r in zip(aircraft, results, strict=True):
+        sections, doc = static_sections(r), static_dict(r)
+        d = analysis.dimensionless(ac) if dimensionless else None
+        if d is not None:
+            sections.append(dimensionless_section(d))
+            doc["dimensionless"] = d._asdict()
+        reports.append((r.name, r.file, sections))
+        docs.append(doc)
+    _emit(format, reports, docs, json_array)
+
+
+class Method(StrEnum):
+    vlm = "vlm"
+    avl = "avl"
+
+
+class DerivativesFormat(StrEnum):
+    table = "table"
+    json = "json"
+    yaml = "yaml"
+    csv = "csv"
+    markdown = "markdown"
+
+
+@app.command()
+def derivatives(
+    files: FilesArgument,
+    method: Annotated[Method, typer.Option(help="The lattice beside the file's derivatives: the built-in vortex "
+                                           "lattice, or AVL itself (the `avl` extra, GPL).")] = Method.vlm,
+    format: Annotated[DerivativesFormat, typer.Option("--format", "-f", help="Output format; yaml: an `aero:` "
+                                                      "block to paste into the file.")] = DerivativesFormat.table,
+    json_array: ArrayOption = False,
+):  # fmt: skip
+    """Every stability derivative the analysis uses, where it comes from (the file, the vortex lattice, the
+    fuselage and downwash-lag build-up), and the lattice's estimate beside it."""
+    from .. import sources
+    from ..report.common import to_json
+    from ..report.derivatives import (
+        derivatives_csv,
+        derivatives_dict,
+        derivatives_markdown,
+        derivatives_tables,
+        derivatives_yaml,
+    )
+
+    aircraft = _load_all(files)
+    results = [(ac, *_analyse(sources.derivative_rows, ac, method.value)) for ac in aircraft]
+    if format is DerivativesFormat.yaml:
+        sys.stdout.write("\n".join(derivatives_yaml(ac, rows, est) for ac, rows, est in results))
+    elif format is DerivativesFormat.json:
+        print(to_json([derivatives_dict(*r) for r in results], json_array))
+    elif format is DerivativesFormat.csv:
+        sys.stdout.write(derivatives_csv(results))
+    elif format is DerivativesFormat.markdown:
+        print(derivatives_markdown(results))
+    else:
+        _show(t for r in results for t in derivatives_tables(*r))
+
+
+class Control(StrEnum):
+    auto = "auto"
+    incidence = "incidence"
+    elevator = "elevator"
+
+
+@app.command()
+def trim(
+    files: FilesArgument,
+    format: FormatOption = Format.table,
+    cl: Annotated[
+        float | None, typer.Option("--cl", help="Lift coefficient to trim at (default: level flight).")
+    ] = None,
+    cg: Annotated[float | None, typer.Option(help="c.g. station, in the file's length unit.")] = None,
+    static_margin: Annotated[
+        float | None, typer.Option(help="Trim with the c.g. moved to give this static margin, e.g. 0.10.")
+    ] = None,
+    min_static_margin: Annotated[float, typer.Option(help="Static margin at the aft c.g. limit.")] = 0.05,
+    control: Annotated[
+        Control,
+        typer.Option(help="Trim by tail incidence or elevator (auto: elevator when the file gives Cm_de)."),
+    ] = Control.auto,
+    json_array: ArrayOption = False,
+):
+    """Trim: tail incidence or elevator and angle of attack for Cm = 0 (at a c.g. or a static margin); c.g. range.
+
+    Exits 3 when the airplane cannot be trimmed within its limits."""
+    from .. import analysis
+    from ..report.static import trim_dict, trim_sections
+
+    if cg is not None and static_margin is not None:
+        raise typer.BadParameter("give --cg or --static-margin, not both", param_hint="--cg/--static-margin")
+    aircraft = _load_all(files)
+    how = None if control is Control.auto else control.value
+    results = [
+        _analyse(analysis.trim, ac, cl, _length(ac, cg), static_margin, min_static_margin, how) for ac in aircraft
+    ]
+    _emit(
+        format,
+        [(r.name, r.file, trim_sections(r)) for r in results],
+        [trim_dict(r) for r in results],
+        json_array,
+    )
+
+
+@app.command()
+def scale(
+    file: Annotated[Path, typer.Argument(help="Aircraft YAML file.", metavar="FILE", show_default=False)],
+    factor: Annotated[float, typer.Option(help="Length scale of the model, e.g. 0.06 for 6 %.", min=1e-6)] = ...,
+    altitude: Annotated[
+        float | None, typer.Option(help="Model's altitude, file's length unit (default: the airplane's density).")
+    ] = None,
+    format: FormatOption = Format.table,
+):
+    """Dynamic scaling: the mass, inertias, speed and wing loading of a dynamically similar model (Kroo 3.3.4)."""
+    from .. import analysis
+    from ..report.static import scale_dict, scale_sections
+
+    (ac,) = _load_all([file])
+    r = _analyse(analysis.scale, ac, factor, _length(ac, altitude))
+    _emit(format, [(r.name, r.file, scale_sections(r))], [scale_dict(r)])

@@ -1,0 +1,141 @@
+"""`stabcli sweep`: modes and static margin over a grid of derivatives, c.g., speed, altitude or mass."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .common import (
+    NOT_WRITTEN,
+    ForceOption,
+    Format,
+    FormatOption,
+    _analyse,
+    _input_errors,
+    _load_all,
+    _picture,
+    _progress_bar,
+    _refuse_existing,
+    _show,
+    _write_output,
+    app,
+)
+
+
+def _vary(text: str) -> tuple[str, float, float, int]:
+    """NAME=START:STOP:N"""
+    try:
+        name, spec = text.split("=", 1)
+        start, stop, n = spec.split(":")
+        return name.strip(), float(start), float(stop), int(n)
+    except ValueError:
+        raise typer.BadParameter(
+            f"{text!r}: expected NAME=START:STOP:N, e.g. cg=30:36:13", param_hint="--vary"
+        ) from None
+
+
+@app.command()
+def sweep(
+    file: Annotated[Path, typer.Argument(help="Aircraft YAML file.", metavar="FILE", show_default=False)],
+    vary: Annotated[list[str], typer.Option(help="NAME=START:STOP:N in the file's units; several make a grid.",
+                                            metavar="NAME=START:STOP:N")] = ...,
+    format: FormatOption = Format.table,
+    plot: Annotated[Path | None, typer.Option(help="Root locus (and static margin against c.g.) as an image; "
+                                                   "needs the `plot` extra.")] = None,
+    output: Annotated[Path | None, typer.Option("--output", "-o", help="File to write (default: stdout); a "
+                                                ".parquet name writes Parquet (the `parquet` extra).")] = None,
+    force: ForceOption = False,
+):  # fmt: skip
+    """Modes (and static margin) as derivatives, c.g., speed, altitude or mass vary: one vectorised batch.
+
+    A new flight condition is re-trimmed (lift holds the weight); a c.g. move transfers every derivative."""
+    from .. import sweeping
+    from ..report.common import to_json
+    from ..report.sweep import (
+        sweep_csv,
+        sweep_events,
+        sweep_json,
+        sweep_markdown,
+        sweep_parquet,
+        sweep_points,
+        sweep_table,
+    )
+
+    _refuse_existing(force, plot, output)
+    parquet = output is not None and output.suffix.lower() == ".parquet"
+    if output is not None and not parquet and format is Format.table:
+        raise typer.BadParameter("a file gets --format csv, json or markdown, or a .parquet name",
+                                 param_hint="--output")  # fmt: skip
+    if parquet:
+        from ..errors import install_hint
+
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise typer.BadParameter(f"Parquet output needs pyarrow: {install_hint('parquet')}",
+                                     param_hint="--output") from None  # fmt: skip
+    _picture(plot)
+    (ac,) = _load_all([file])
+    specs = [_vary(v) for v in vary]
+    for name, _, _, n in specs:
+        if n < 1 or n > 10_000_000:
+            raise typer.BadParameter(f"{name}: N must be 1 to 10,000,000", param_hint="--vary")
+    grid = _analyse(sweeping.sweep_grid, ac, specs)
+    names = [name for name, _ in grid]
+    notes = sweeping.notes(ac, names)
+    slow = sweeping.lattice_per_point(ac, names)  # a lattice a point: a bar from a few seconds' worth
+    chunks = _progress(sweeping.sweep(ac, grid), math.prod(n for *_, n in specs), 128 if slow else 200_000)
+    if format is Format.csv or parquet:  # streamed chunk by chunk: a large sweep never sits in memory whole
+        import itertools
+
+        first = _analyse(next, chunks, None)  # a file that cannot be re-trimmed is refused with the first chunk
+        if first is None:
+            return
+        for line in notes:
+            print(f"note: {line}", file=sys.stderr)
+        chunks = itertools.chain([first], chunks)
+        if parquet:
+            n = _input_errors(sweep_parquet, ac, names, chunks, str(output), outcome=NOT_WRITTEN)
+            print(f"wrote {output} ({n} rows)", file=sys.stderr)
+        elif output is not None:
+            from ..files import write_pieces
+
+            _input_errors(write_pieces, str(output), sweep_csv(ac, names, chunks), outcome=NOT_WRITTEN)
+            print(f"wrote {output}", file=sys.stderr)
+        else:
+            for text in sweep_csv(ac, names, chunks):
+                sys.stdout.write(text)
+        return
+    points = [x[1:] for chunk in _analyse(list, chunks) for x in sweep_points(ac, chunk)]
+    events = sweep_events([(p, m) for p, m, *_ in points])
+    if plot is not None:
+        from .. import plots
+
+        _input_errors(_analyse, plots.root_locus, points, ac, str(plot), force, outcome=NOT_WRITTEN)
+    if format is Format.json:
+        for line in notes:
+            print(f"note: {line}", file=sys.stderr)
+        _input_errors(_write_output, to_json([sweep_json(points)]) + "\n", output, force,
+                      outcome=NOT_WRITTEN)  # fmt: skip
+    elif format is Format.markdown:
+        _input_errors(_write_output, sweep_markdown(ac, points, notes) + "\n", output, force,
+                      outcome=NOT_WRITTEN)  # fmt: skip
+    else:
+        _show(sweep_table(ac, points, events, notes))
+
+
+def _progress(chunks, total: int, threshold: int = 200_000):
+    """The chunks, passed through as they come, with a progress bar on stderr for sweeps of ``threshold`` points
+    or more."""
+    if total < threshold:
+        yield from chunks
+        return
+    with _progress_bar() as bar:
+        task = bar.add_task("sweeping", total=total)
+        for chunk in chunks:
+            yield chunk
+            bar.advance(task, next(iter(chunk.values.values())).size)

@@ -1,0 +1,372 @@
+"""`stabcli modes`: the modes as JSON, CSV, Markdown and rich tables, mode shapes, the flying-quality criteria and
+the classical approximations."""
+
+from __future__ import annotations
+
+import cmath
+import io
+import math
+from typing import TYPE_CHECKING
+
+from .common import (
+    DASH,
+    _table,
+    csv_cell,
+    dimensionless_section,
+    eigenvalue,
+    num,
+    sections_markdown,
+    sections_tables,
+)
+
+if TYPE_CHECKING:  # annotations only: importing analysis (numpy) would slow every error message down
+    from ..analysis import Mode, ModesResult
+
+
+UNITS = {"velocity": "m/s", "angle": "rad", "rate": "rad/s", "length": "m", "rotation": "rad/s"}
+DEFAULT_REFERENCE = {"longitudinal": "theta", "lateral": "phi"}
+
+
+# --- mode shapes -----------------------------------------------------------------------------------------
+def shape(mode: Mode, reference: str | None = None) -> tuple[str, list[tuple[str, float, float]]]:
+    """Eigenvector components relative to one state: (reference label, [(label, magnitude, phase [rad])]).
+
+    The reference is ``reference`` if given and it moves in this mode, else theta (longitudinal) or phi
+    (lateral) if present and moving, else the state that takes part most."""
+    from ..model.states import canonical
+
+    labels = mode.labels
+    canon = [canonical(s) or s for s in labels]
+    vec = mode.vector
+    big = max(abs(x) for x in vec)
+    order = [reference, DEFAULT_REFERENCE.get(mode.motion)]
+    k = next(
+        (canon.index(c) for c in order if c in canon and abs(vec[canon.index(c)]) > 1e-9 * big),
+        max(range(len(vec)), key=lambda j: mode.participation[j]),
+    )
+    ref = vec[k]
+    return labels[k], [(s, abs(x / ref), cmath.phase(x / ref)) for s, x in zip(labels, vec, strict=True)]
+
+
+def state_unit(label: str) -> str:
+    from ..model.states import canonical, kind
+
+    return UNITS[kind(canonical(label))]
+
+
+# --- JSON ----------------------------------------------------------------------------------------------------
+def criterion_dict(c) -> dict:
+    """A criterion in JSON; a level's limits are [lower, upper] (null: none), or null where nothing reaches that
+    level (what MIL-F-8785C does not permit)."""
+    return {"name": c.name, "value": c.value, "level": c.level, "margin": c.margin, "note": c.note,
+            "limits": {str(k): None if v is None else list(v) for k, v in c.limits.items()}}  # fmt: skip
+
+
+def mode_dict(m: Mode, shapes: bool = False, reference: str | None = None, quality=None) -> dict:
+    out = {
+        "name": m.name,
+        "motion": m.motion,
+        "eigenvalue": [m.eigenvalue.real, m.eigenvalue.imag],
+        "omega_n": m.omega_n,
+        "zeta": m.zeta,
+        "period": m.period,
+        "time_to_half": m.time_to_half,
+        "time_to_double": m.time_to_double,
+        "time_constant": m.time_constant,
+        "stable": m.stable,
+    }
+    if shapes:
+        ref, comps = shape(m, reference)
+        out["shape"] = {
+            "reference": ref,
+            "states": {s: {"magnitude": mag, "phase": ph} for s, mag, ph in comps},
+        }
+    if quality is not None:
+        out["level"] = quality.level
+        out["criteria"] = [criterion_dict(c) for c in quality.criteria]
+    return out
+
+
+def result_dict(r: ModesResult, shapes: bool = False, reference: str | None = None, nondim: bool = False) -> dict:
+    f = r.flight
+    extra = {"dimensionless": r.dimensionless._asdict()} if nondim and r.dimensionless else {}
+    if r.notes:
+        extra["notes"] = list(r.notes)
+    if r.classification:
+        cls, category, phase = r.classification
+        extra["qualities"] = {"class": cls.upper(), "category": category.upper(), "standard": "MIL-F-8785C",
+                              "phase": phase.upper() if phase else None}  # fmt: skip
+    return {
+        "file": r.file,
+        "name": r.name,
+        "flight": {
+            "speed": f.speed,
+            "density": f.density,
+            "altitude": f.altitude,
+            "mach": f.mach,
+            "dynamic_pressure": f.dynamic_pressure,
+        },
+        "modes": [
+            mode_dict(m, shapes, reference, q)
+            for m, q in zip(r.modes, r.qualities or [None] * len(r.modes), strict=True)
+        ],
+    } | extra
+
+
+# --- CSV and Markdown --------------------------------------------------------------------------------------
+COLUMNS = (
+    "mode",
+    "eigenvalue [1/s]",
+    "omega_n [rad/s]",
+    "zeta",
+    "period [s]",
+    "time to half [s]",
+    "time to double [s]",
+    "time constant [s]",
+)
+TABLE_COLUMNS = ("mode", "eigenvalue", "ω_n", "ζ", "period", "t_½ or 2×", "τ")
+TABLE_UNITS = (
+    "eigenvalue [1/s], ω_n [rad/s]; period, time to half amplitude (2×: to double, unstable), time constant τ [s]"
+)
+
+
+def mode_row(m: Mode) -> list[str]:
+    return [m.name, eigenvalue(m.eigenvalue)] + [
+        num(x) for x in (m.omega_n, m.zeta, m.period, m.time_to_half, m.time_to_double, m.time_constant)
+    ]
+
+
+def half_or_double(half: float | None, double: float | None) -> str:
+    """Time to half [s], or time to double marked 2×: one column of the terminal tables."""
+    return num(half) if double is None else f"2× {num(double)}"
+
+
+def table_row(m: Mode) -> list[str]:
+    """A row of the terminal table."""
+    return [
+        m.name,
+        eigenvalue(m.eigenvalue, compact=True),
+        num(m.omega_n),
+        num(m.zeta),
+        num(m.period),
+        half_or_double(m.time_to_half, m.time_to_double),
+        num(m.time_constant),
+    ]
+
+
+# CSV headers carry the SI unit of their column (as the JSON): "name [unit]"; dimensionless ones the bare name
+CSV_MODE_COLUMNS = ("mode", "motion", "eigenvalue_real [1/s]", "eigenvalue_imag [1/s]", "omega_n [rad/s]",
+                    "zeta", "period [s]", "time_to_half [s]", "time_to_double [s]", "time_constant [s]",
+                    "stable")  # fmt: skip
+FIGURES = ("omega_n", "zeta", "period", "time_to_half", "time_to_double", "time_constant")
+
+
+def csv_mode_cells(m: dict) -> list[str]:
+    """The CSV_MODE_COLUMNS cells of a mode in its JSON form (mode_dict, or a sweep point's mode)."""
+    figures = ("" if m[k] is None else repr(m[k]) for k in FIGURES)
+    re, im = m["eigenvalue"]
+    return [m["name"], m["motion"], repr(re), repr(im), *figures, str(m["stable"]).lower()]
+
+
+DIMENSIONLESS_COLUMNS = ("mu", "i_xx", "i_yy", "i_zz", "time_scale [s]")
+
+
+def modes_csv(results: list[ModesResult], shapes=False, reference=None, nondim=False, extra=None) -> str:
+    """One row per mode; with flying qualities a `level` and a `criteria` column (name=value:level; ...), with
+    ``shapes`` the reference state and each state's magnitude and phase, with ``nondim`` Kroo's mu and i's;
+    ``extra`` (header, cells per result) adds columns of one file (e.g. linearize's agreement)."""
+    judged = any(r.qualities for r in results)
+    states = (
+        list(dict.fromkeys(s for r in results for system in r.systems for s in system.labels)) if shapes else []
+    )
+    head = ["file", "aircraft", *CSV_MODE_COLUMNS] + (["level", "criteria"] if judged else [])
+    head += ["shape_reference"] if shapes else []
+    for s in states:
+        head += [f"shape_{s}_magnitude [{state_unit(s)} per reference unit]", f"shape_{s}_phase [rad]"]
+    head += list(DIMENSIONLESS_COLUMNS) if nondim else []
+    head += list(extra[0]) if extra else []
+    lines = [",".join(_csv_quote(head))]
+    for k, r in enumerate(results):
+        d = r.dimensionless._asdict() if nondim and r.dimensionless else {}
+        tail = [csv_cell(d.get(c.split()[0])) for c in DIMENSIONLESS_COLUMNS] if nondim else []
+        tail += [csv_cell(x) for x in extra[1][k]] if extra else []
+        for m, q in zip(r.modes, r.qualities or [None] * len(r.modes), strict=True):
+            cells = csv_mode_cells(mode_dict(m))
+            if judged:
+                criteria = (
+                    "; ".join(f"{c.name}={num(c.value)}:{LEVEL_TEXT[c.level]}" for c in q.criteria) if q else ""
+                )
+                cells += [csv_cell(q.level if q else None), *_csv_quote([criteria])]
+            if shapes:
+                ref, comps = shape(m, reference)
+                mine = {s: (mag, ph) for s, mag, ph in comps}
+                cells.append(ref)
+                cells += [csv_cell(x) for s in states for x in mine.get(s, (None, None))]
+            lines.append(",".join(_csv_quote([r.file, r.name]) + cells + tail))
+    return "\n".join(lines) + "\n"
+
+
+def _csv_quote(cells: list[str]) -> list[str]:
+    """Free text (a file or aircraft name) as a CSV cell."""
+    import csv
+
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="").writerow(cells)
+    return [buf.getvalue()]
+
+
+def flight_line(r: ModesResult) -> str:
+    f = r.flight
+    parts = [
+        ("V", f.speed, "m/s"),
+        ("rho", f.density, "kg/m^3"),
+        ("h", f.altitude, "m"),
+        ("Mach", f.mach, ""),
+        ("q", f.dynamic_pressure, "Pa"),
+    ]
+    return ", ".join(f"{k} = {num(v)} {u}".rstrip() for k, v, u in parts if v is not None)
+
+
+def modes_markdown(results: list[ModesResult], nondim: bool = False) -> str:
+    out = []
+    for r in results:
+        out += [f"### {r.name} (`{r.file}`)", "", flight_line(r), ""]
+        level = ["level"] if r.qualities else []
+        out.append("| motion | " + " | ".join([*COLUMNS, *level]) + " |")
+        out.append("|" + "---|" * (len(COLUMNS) + 1 + len(level)))
+        for m, q in zip(r.modes, r.qualities or [None] * len(r.modes), strict=True):
+            cells = mode_row(m) + ([LEVEL_TEXT[q.level]] if q else [])
+            out.append(f"| {m.motion} | " + " | ".join(cells) + " |")
+        out.append("")
+        if nondim and r.dimensionless:
+            out.append(sections_markdown("", [dimensionless_section(r.dimensionless)]).removeprefix("### \n\n"))
+    return "\n".join(out)
+
+
+def modes_tables(results: list[ModesResult], shapes=False, reference=None, nondim=False) -> list:
+    """Rich renderables: per file, a modes table grouped longitudinal/lateral, and shape tables."""
+    from rich.markup import escape
+
+    out = []
+    for r in results:
+        t = _table(
+            f"{r.name}  [dim]{r.file}[/dim]",
+            caption=escape("\n".join([flight_line(r), TABLE_UNITS, *r.notes])),
+            caption_justify="left",
+            padding=(0, 1, 0, 0),
+        )
+        for i, col in enumerate(TABLE_COLUMNS + (("level",) if r.qualities else ())):
+            t.add_column(col, justify="left" if i < 2 else "right", no_wrap=True)
+        motion = None
+        for m in r.modes:
+            if m.motion != motion:
+                if motion is not None:
+                    t.add_section()
+                motion = m.motion
+                t.add_row(f"[bold]{motion}[/bold]")
+            style = "bold red" if m.eigenvalue.real > 0 else None  # unstable; a zero root is neutral
+            row = table_row(m)
+            if r.qualities:
+                q = r.qualities[r.modes.index(m)]
+                row.append(LEVEL_TEXT[q.level])
+            t.add_row(*row, style=style)
+        out.append(t)
+        if r.qualities:
+            out.append(criteria_table(r))
+        if shapes:
+            out.extend(shape_tables(r, reference))
+        if nondim and r.dimensionless:
+            out.extend(sections_tables("", [dimensionless_section(r.dimensionless)]))
+    return out
+
+
+LEVEL_TEXT = {1: "1", 2: "2", 3: "3", 4: ">3", None: DASH}
+
+
+def level_failures(results: list[ModesResult], required: int) -> str | None:
+    """The error line for `modes --require-level`: every mode worse than ``required``, or None."""
+    short = [f"{r.file}: {q.name} (level {LEVEL_TEXT[q.level]})" for r in results for q in r.qualities
+             if q.level is not None and q.level > required]  # fmt: skip
+    return f"error: below Level {required}: " + "; ".join(short) if short else None
+
+
+def criteria_table(r: ModesResult):
+    """The MIL-F-8785C criteria behind each mode's level."""
+    from rich.markup import escape
+
+    cls, cat, phase = r.classification
+    where = f"Category {cat.upper()}" + (f" ({phase.upper()})" if phase else "")
+    t = _table(f"MIL-F-8785C, Class {cls.upper()}, {where}: level per criterion (>3: worse than Level 3; n/a: "
+               "not permitted at that level); margin inside the limit that keeps the level")  # fmt: skip
+    for col in ("mode", "criterion", "value", "level", "L1", "L2", "L3", "margin", "note"):
+        t.add_column(col, justify="right" if col in ("value", "margin") else "left", no_wrap=col != "note")
+    for q in r.qualities:
+        if not q.criteria:
+            t.add_row(q.name, DASH, DASH, DASH, "", "", "", "", "no MIL-F-8785C criterion for this mode")
+        for c in q.criteria:
+            bands = [_band(c.limits.get(k, (None, None))) for k in (1, 2, 3)]
+            t.add_row(q.name, c.name, num(c.value), LEVEL_TEXT[c.level], *bands, num(c.margin), escape(c.note),
+                      style="bold red" if c.level == 4 else None)  # fmt: skip
+    return t
+
+
+def _band(lims) -> str:
+    if lims is None:
+        return "n/a"
+    lo, hi = lims
+    if lo is None and hi is None:
+        return "any"
+    if hi is None:
+        return f">= {num(lo, 3)}"
+    if lo is None:
+        return f"<= {num(hi, 3)}"
+    return f"{num(lo, 3)}-{num(hi, 3)}"
+
+
+def shape_tables(r: ModesResult, reference: str | None) -> list:
+    from rich.markup import escape
+
+    tables = []
+    for system in r.systems:
+        modes = [m for m in r.modes if m.labels == system.labels]
+        if not modes:
+            continue
+        title = f"{system.motion} mode shapes: magnitude relative to the reference state ∠ phase"
+        t = _table(title)
+        t.add_column("mode")
+        t.add_column("reference")
+        for s in system.labels:
+            t.add_column(escape(f"{s} [{state_unit(s)}]"), justify="right")
+        for m in modes:
+            ref, comps = shape(m, reference)
+            cells = [f"{num(mag, 3)}∠{math.degrees(ph):.0f}°" for _, mag, ph in comps]
+            t.add_row(m.name, ref, *cells)
+        tables.append(t)
+    return tables
+
+
+def approximation_dict(a) -> dict:
+    pair = lambda z: None if z is None else [z.real, z.imag]  # noqa: E731
+    return {"mode": a.mode, "method": a.method, "approximate": pair(a.approximate), "exact": pair(a.exact),
+            "figure": a.figure, "approximate_value": a.approx_value, "exact_value": a.exact_value,
+            "error": a.error, "note": a.note, "period_error": a.period_error,
+            "damping_error": a.damping_error}  # fmt: skip
+
+
+def approximations_table(approx: list):
+    from rich.markup import escape
+
+    t = _table("classical approximations beside the exact roots")
+    for col in ("mode", "approximation", "approximate", "exact", "error", "note"):
+        t.add_column(
+            col, justify="right" if col == "error" else "left", no_wrap=col not in ("note", "approximation")
+        )
+    for a in approx:
+        if a.figure == "period":
+            got, want = f"T {num(a.approx_value)} s", f"T {num(a.exact_value)} s"
+        else:
+            got = eigenvalue(a.approximate, compact=True)
+            want = eigenvalue(a.exact, compact=True)
+        err = DASH if a.error is None else f"{100 * a.error:.1f} %"
+        t.add_row(a.mode, escape(a.method), got, want, err, escape(a.note))
+    return t
