@@ -2,7 +2,7 @@
 values (a sweep point, a c.g. station) into the derivatives, inertias and reference motion of the linear model.
 
 At the file's own condition with nothing changed, ``point`` gives exactly the file's derivatives in the file's
-axes (``analysis.dimensional_derivatives``). A change of flight condition (speed, Mach, altitude, density,
+axes (``dimensional_derivatives``). A change of flight condition (speed, Mach, altitude, density,
 weight, mass, flight-path angle) re-trims the airplane there (``core.condition``): a coefficient file directly,
 a dimensional or concise file after conversion to stability-axis coefficients at its own condition (which needs
 `reference:` and, for concise derivatives, the inertias). A c.g. move transfers every derivative to the new
@@ -17,7 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .core import condition as cond
-from .core import linear
+from .core import derivatives, linear
 from .core.derivatives import reference_drag, to_coefficients
 from .errors import UsageError
 from .model.aircraft import Aircraft
@@ -68,9 +68,56 @@ def cg_station(ac: Aircraft) -> float | None:
     return ac.lattice.reference.point[0] if ac.lattice is not None else None
 
 
+def dimensional_derivatives(ac: Aircraft) -> tuple[dict, tuple[float, float, float, float, float]]:
+    """The file's derivatives as dimensional ones in the file's derivative axes, and the inertias
+    (Ixx, Iyy, Izz, Ixz) [kg m^2] with the mass [kg] in those axes. In body axes the w-dot derivatives come
+    with the u-dot ones their alpha-dot meaning implies (``derivatives.with_alphadot_udot``)."""
+    aero, f = ac.aero, ac.flight
+    inertia = ac.inertia
+    if inertia is None:  # only allowed for concise derivatives, where inertia cancels out exactly
+        Ixx = Iyy = Izz = 1.0
+        Ixz = 0.0
+    else:  # a moment the file leaves out belongs to a motion it has no derivatives for: 1.0 stands in
+        Ixx, Iyy, Izz = (1.0 if x is None else x for x in inertia[:3])
+        Ixz = inertia.Ixz
+        if inertia.axes != aero.axes:  # body -> stability turns nose-down by alpha0
+            eps = f.alpha0 if inertia.axes == "body" else -f.alpha0
+            Ixx, Izz, Ixz = linear.rotate_inertia(Ixx, Izz, Ixz, eps)
+    m = ac.mass
+    if aero.form == "dimensional":
+        d = dict(aero.values)
+    elif aero.form == "delft":
+        r = ac.reference
+        d = derivatives.from_delft(aero.values, rho=f.density, V=f.speed, S=r.area, b=r.span, cbar=r.chord)
+    elif aero.form == "coefficients":
+        r = ac.reference
+        d = derivatives.from_coefficients(
+            aero.values,
+            rho=f.density,
+            V=f.speed,
+            S=r.area,
+            b=r.span,
+            cbar=r.chord,
+            m=m,
+            g=ac.gravity,
+            gamma0=f.gamma0,
+        )
+    else:
+        d = derivatives.from_concise(
+            aero.values, m=m, Iyy=Iyy, Ixx=Ixx, Izz=Izz, Ixz=Ixz, V=f.speed, primed=aero.primed
+        )
+    return derivatives.with_alphadot_udot(d, _alpha_x(ac)), (Ixx, Iyy, Izz, Ixz, m)
+
+
+def _alpha_x(ac: Aircraft) -> float:
+    """Angle of attack of the derivatives' x axis at the reference condition [rad]: alpha0 in body axes, 0 in
+    stability axes (whose x axis is along the velocity)."""
+    return ac.flight.alpha0 if ac.aero.axes == "body" else 0.0
+
+
 def _stability_inertia(ac: Aircraft) -> tuple:
     """(Ixx, Iyy, Izz, Ixz) [kg m^2] in the reference stability axes; a moment the file leaves out belongs to a
-    motion it has no derivatives for, and 1.0 stands in for it (as in ``analysis.dimensional_derivatives``)."""
+    motion it has no derivatives for, and 1.0 stands in for it (as in ``dimensional_derivatives``)."""
     i = ac.inertia
     Ixx, Iyy, Izz = (1.0 if x is None else x for x in i[:3])
     Ixz = i.Ixz
@@ -85,8 +132,6 @@ def airframe(ac: Aircraft, derivatives: dict | None = None, increments: dict | N
     geometry sweep's lattice increments). Dimensional and concise derivatives are converted with
     ``derivatives.to_coefficients`` at the file's condition: CL the weight's share, CD the file's implied
     reference drag (``derivatives.reference_drag``)."""
-    from .analysis import _alpha_x, dimensional_derivatives
-
     aero, f, r = ac.aero, ac.flight, ac.reference
     what = f"{ac.file}: a {aero.form} file is re-trimmed at a new condition through its coefficients"
     if r is None:
@@ -142,7 +187,6 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     body alone). A lattice airplane is trimmed and linearised by its lattice at each condition
     (``equilibrium.lattice_states``); a derivative file by its linear aerodynamic model (``core.condition``)."""
     from . import sources
-    from .analysis import _alpha_x, dimensional_derivatives
 
     values = values or {}
     keys = derivative_keys(ac)

@@ -7,7 +7,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .core import derivatives, linear
+from .airplane import _alpha_x, dimensional_derivatives
+from .core import linear
 from .core import modes as core_modes
 from .errors import AnalysisError
 from .model.aircraft import Aircraft
@@ -56,53 +57,6 @@ class ModesResult(NamedTuple):
     qualities: tuple | None = None  # ModeQualities per mode, when asked for (modes(..., qualities=...))
     classification: tuple | None = None  # (class, category, flight phase or None) the qualities were judged for
     notes: tuple = ()  # where the derivatives come from when not from the file (the lattice), and its switches
-
-
-def dimensional_derivatives(ac: Aircraft) -> tuple[dict, tuple[float, float, float, float, float]]:
-    """The file's derivatives as dimensional ones in the file's derivative axes, and the inertias
-    (Ixx, Iyy, Izz, Ixz) [kg m^2] with the mass [kg] in those axes. In body axes the w-dot derivatives come
-    with the u-dot ones their alpha-dot meaning implies (``derivatives.with_alphadot_udot``)."""
-    aero, f = ac.aero, ac.flight
-    inertia = ac.inertia
-    if inertia is None:  # only allowed for concise derivatives, where inertia cancels out exactly
-        Ixx = Iyy = Izz = 1.0
-        Ixz = 0.0
-    else:  # a moment the file leaves out belongs to a motion it has no derivatives for: 1.0 stands in
-        Ixx, Iyy, Izz = (1.0 if x is None else x for x in inertia[:3])
-        Ixz = inertia.Ixz
-        if inertia.axes != aero.axes:  # body -> stability turns nose-down by alpha0
-            eps = f.alpha0 if inertia.axes == "body" else -f.alpha0
-            Ixx, Izz, Ixz = linear.rotate_inertia(Ixx, Izz, Ixz, eps)
-    m = ac.mass
-    if aero.form == "dimensional":
-        d = dict(aero.values)
-    elif aero.form == "delft":
-        r = ac.reference
-        d = derivatives.from_delft(aero.values, rho=f.density, V=f.speed, S=r.area, b=r.span, cbar=r.chord)
-    elif aero.form == "coefficients":
-        r = ac.reference
-        d = derivatives.from_coefficients(
-            aero.values,
-            rho=f.density,
-            V=f.speed,
-            S=r.area,
-            b=r.span,
-            cbar=r.chord,
-            m=m,
-            g=ac.gravity,
-            gamma0=f.gamma0,
-        )
-    else:
-        d = derivatives.from_concise(
-            aero.values, m=m, Iyy=Iyy, Ixx=Ixx, Izz=Izz, Ixz=Ixz, V=f.speed, primed=aero.primed
-        )
-    return derivatives.with_alphadot_udot(d, _alpha_x(ac)), (Ixx, Iyy, Izz, Ixz, m)
-
-
-def _alpha_x(ac: Aircraft) -> float:
-    """Angle of attack of the derivatives' x axis at the reference condition [rad]: alpha0 in body axes, 0 in
-    stability axes (whose x axis is along the velocity)."""
-    return ac.flight.alpha0 if ac.aero.axes == "body" else 0.0
 
 
 def linear_systems(ac: Aircraft, point=None) -> tuple[System, ...]:

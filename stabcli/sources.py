@@ -26,6 +26,26 @@ COEFFICIENT_KEYS = ("CL", "CD", "CL_alpha", "CD_alpha", "Cm_alpha", "CL_q", "CD_
                     "Cm_alphadot", "CY_beta", "Cl_beta", "Cn_beta", "CY_p", "Cl_p", "Cn_p", "CY_r", "Cl_r",
                     "Cn_r")  # fmt: skip
 CONTROL_KEYS = ("CL_de", "CD_de", "Cm_de", "Cl_da", "Cn_da", "CY_dr", "Cl_dr", "Cn_dr")
+# what a sweep of the geometry may change
+SWEEP_GEOMETRY = {  # sweep name -> (core.static.Configuration field, unit kind of the file's value)
+    "cg": ("x_cg", "length"), "wing.area": ("S", "area"), "wing.span": ("b", "length"),
+    "wing.mac": ("c", "length"), "wing.sweep_half_chord_deg": ("sweep_w", "deg"), "wing.ac": ("x_w", "length"),
+    "wing.mac_le": ("x_le", "length"), "wing.cm_ac": ("cm_ac", None), "wing.incidence_deg": ("i_w", "deg"),
+    "wing.alpha_zero_lift_deg": ("alpha0_w", "deg"), "wing.cl_alpha": ("cla_w_given", None),
+    "wing.cl_alpha_per_deg": ("cla_w_given", "per_deg"), "horizontal_tail.area": ("S_h", "area"),
+    "horizontal_tail.span": ("b_h", "length"), "horizontal_tail.sweep_half_chord_deg": ("sweep_h", "deg"),
+    "horizontal_tail.ac": ("x_h", "length"), "horizontal_tail.efficiency": ("eta_h", None),
+    "horizontal_tail.incidence_deg": ("i_h", "deg"), "horizontal_tail.cl_alpha": ("cla_h_given", None),
+    "horizontal_tail.cl_alpha_per_deg": ("cla_h_given", "per_deg"), "fuselage.length": ("fuselage", "length"),
+    "fuselage.width": ("fuselage", "length"), "downwash_gradient": ("deda_given", None),
+    "downwash_zero_lift_deg": ("eps0", "deg"), "cm0_body": ("cm0_body", None),
+}  # fmt: skip
+# the fin of the parametric lattice (core.vlm.parametric.Fin field, unit kind of the file's value)
+SWEEP_FIN = {
+    "vertical_tail.area": ("area", "area"), "vertical_tail.span": ("span", "length"),
+    "vertical_tail.ac": ("x_ac", "length"), "vertical_tail.sweep_half_chord_deg": ("sweep", "deg"),
+    "vertical_tail.taper": ("taper", None), "vertical_tail.height": ("z", "length"),
+}  # fmt: skip
 
 
 class Estimate(NamedTuple):
@@ -182,8 +202,6 @@ def _reference_estimate(ac: Aircraft) -> Estimate:
 def increments(ac: Aircraft, values: dict) -> dict:
     """The lattice's change of each coefficient derivative from the file's geometry to the swept geometries
     (``values``: swept geometry values, SI arrays), {key: (n,) array}; {} when no geometry is swept."""
-    from .sweeping import SWEEP_FIN, SWEEP_GEOMETRY, _swept_geometry
-
     swept = {k: v for k, v in values.items() if (k in SWEEP_GEOMETRY and k != "cg") or k in SWEEP_FIN}
     if not swept or ac.lattice is not None or not has_lattice(ac):
         return {}
@@ -194,48 +212,17 @@ def increments(ac: Aircraft, values: dict) -> dict:
         fin = ac.planform.fin
         if fin is not None:
             fin = fin._replace(**{SWEEP_FIN[k][0]: x for k, x in point.items() if k in SWEEP_FIN})
-        cfgs.append((_swept_geometry(ac.geometry, point), ac.planform._replace(fin=fin)))
+        cfgs.append((swept_geometry(ac.geometry, point), ac.planform._replace(fin=fin)))
     ref = _reference_estimate(ac)
     varied = estimate(ac, cfgs)
     return {k: varied.coefficients[k] - ref.coefficients[k] for k in varied.coefficients if k not in ("CL",)}
 
 
-class Row(NamedTuple):
-    key: str
-    value: float | None  # the value the analysis uses (SI, per rad), None where the file gives none
-    source: str  # where it comes from
-    lattice: float | None  # the lattice's estimate beside it, where the file has a geometry
-
-
-def derivative_rows(ac: Aircraft, method: str = "vlm") -> tuple[list[Row], Estimate | None]:
-    """Every stability-axis coefficient derivative and control derivative the analysis uses, with its source,
-    and the lattice's estimate beside it where the file has a geometry (``method``: 'vlm' or 'avl')."""
-    from .airplane import airframe
-
-    est = ac.estimate if ac.estimate is not None and ac.estimate.method == method else None
-    if est is None and has_lattice(ac) and ac.flight is not None and ac.mass is not None:
-        est = estimate(ac, method=method)
-    used, source = {}, {}
-    if ac.estimate is not None:  # the derivatives are the lattice's (the built-in one's: what the analysis uses)
-        own = ac.estimate
-        used, source = {**own.coefficients, **own.controls}, dict(own.sources)
-    elif ac.aero is not None:
-        if ac.aero.form == "coefficients" or (ac.reference is not None and ac.inertia is not None):
-            used = dict(airframe(ac).coefficients)
-            given = set(ac.aero.values)
-            how = "given" if ac.aero.form == "coefficients" else f"given ({ac.aero.form}, {ac.aero.axes} axes)"
-            source = {k: how if ac.aero.form != "coefficients" or k in given else "0 (not given)" for k in used}
-            if "CL" not in given and ac.aero.form == "coefficients":
-                source["CL"] = "level flight: W cos(gamma)/(q S)"
-        else:
-            raise AnalysisError(f"{ac.file}: {ac.aero.form} derivatives are shown as coefficients with "
-                                "`reference:` and `mass: inertia:`")  # fmt: skip
-        for k, v in (ac.controls.derivatives if ac.controls else {}).items():
-            used[k], source[k] = v, "given (controls)"
-    else:
-        raise AnalysisError(f"{ac.file}: has no derivatives and no geometry to estimate them from")
-    lattice = {**est.coefficients, **est.controls} if est is not None else {}
-    keys = [k for k in (*COEFFICIENT_KEYS, *[k for k in used if k not in COEFFICIENT_KEYS], *CONTROL_KEYS)
-            if k in used or k in lattice]  # fmt: skip
-    rows = [Row(k, used.get(k), source.get(k, "not given"), lattice.get(k)) for k in dict.fromkeys(keys)]
-    return rows, est
+def swept_geometry(cfg, values: dict):
+    """The configuration with the swept geometry values (arrays, SI) put in."""
+    fields = {SWEEP_GEOMETRY[k][0]: v for k, v in values.items() if k in SWEEP_GEOMETRY and k[:9] != "fuselage."}
+    if cfg.fuselage is not None and ("fuselage.length" in values or "fuselage.width" in values):
+        L, w, p = cfg.fuselage
+        L_new = values.get("fuselage.length", L)
+        fields["fuselage"] = (L_new, values.get("fuselage.width", w), p * L / L_new)  # the wing root stays put
+    return cfg._replace(**fields)

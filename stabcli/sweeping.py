@@ -12,26 +12,8 @@ from . import airplane
 from .analysis import MARGIN_DISAGREEMENT
 from .errors import AnalysisError, UsageError
 from .model.aircraft import Aircraft
+from .sources import BATCH, SWEEP_FIN, SWEEP_GEOMETRY, has_lattice, swept_geometry
 
-SWEEP_GEOMETRY = {  # sweep name -> (core.static.Configuration field, unit kind of the file's value)
-    "cg": ("x_cg", "length"), "wing.area": ("S", "area"), "wing.span": ("b", "length"),
-    "wing.mac": ("c", "length"), "wing.sweep_half_chord_deg": ("sweep_w", "deg"), "wing.ac": ("x_w", "length"),
-    "wing.mac_le": ("x_le", "length"), "wing.cm_ac": ("cm_ac", None), "wing.incidence_deg": ("i_w", "deg"),
-    "wing.alpha_zero_lift_deg": ("alpha0_w", "deg"), "wing.cl_alpha": ("cla_w_given", None),
-    "wing.cl_alpha_per_deg": ("cla_w_given", "per_deg"), "horizontal_tail.area": ("S_h", "area"),
-    "horizontal_tail.span": ("b_h", "length"), "horizontal_tail.sweep_half_chord_deg": ("sweep_h", "deg"),
-    "horizontal_tail.ac": ("x_h", "length"), "horizontal_tail.efficiency": ("eta_h", None),
-    "horizontal_tail.incidence_deg": ("i_h", "deg"), "horizontal_tail.cl_alpha": ("cla_h_given", None),
-    "horizontal_tail.cl_alpha_per_deg": ("cla_h_given", "per_deg"), "fuselage.length": ("fuselage", "length"),
-    "fuselage.width": ("fuselage", "length"), "downwash_gradient": ("deda_given", None),
-    "downwash_zero_lift_deg": ("eps0", "deg"), "cm0_body": ("cm0_body", None),
-}  # fmt: skip
-# the fin of the parametric lattice (core.vlm.parametric.Fin field, unit kind of the file's value)
-SWEEP_FIN = {
-    "vertical_tail.area": ("area", "area"), "vertical_tail.span": ("span", "length"),
-    "vertical_tail.ac": ("x_ac", "length"), "vertical_tail.sweep_half_chord_deg": ("sweep", "deg"),
-    "vertical_tail.taper": ("taper", None), "vertical_tail.height": ("z", "length"),
-}  # fmt: skip
 # where a swept name's bounds are declared in the file format
 SPEC_PATH = {
     "speed": ("flight", "speed"), "mach": ("flight", "mach"), "density": ("flight", "density"),
@@ -167,8 +149,6 @@ def notes(ac: Aircraft, names: list[str]) -> list[str]:
         out.append("static margin: that of the derivatives the modes use; the geometry build-up's is shown beside "
                    f"it and flagged where they differ by more than {MARGIN_DISAGREEMENT:g} c")  # fmt: skip
     if geometry and ac.aero is not None:
-        from .sources import has_lattice
-
         if ac.estimate is not None:
             out.append(
                 f"{', '.join(geometry)}: each point's derivatives are the vortex lattice's of that geometry"
@@ -200,8 +180,6 @@ def equilibrium_note(ac: Aircraft) -> str:
 def lattice_per_point(ac: Aircraft, names) -> bool:
     """Whether a sweep of ``names`` solves a vortex lattice at every point (a geometry sweep of a file whose
     derivatives the lattice gives or shifts): some tens of milliseconds a point rather than microseconds."""
-    from .sources import has_lattice
-
     changed = [n for n in names if (n in SWEEP_GEOMETRY and n != "cg") or n in SWEEP_FIN]
     return bool(changed) and ac.aero is not None and ac.lattice is None and has_lattice(ac)
 
@@ -212,7 +190,6 @@ def sweep(ac: Aircraft, varies: list[tuple[str, np.ndarray]], chunk: int = 50_00
     flight condition changes, every derivative moved to the c.g., the lattice's increments added for a changed
     geometry; such a sweep goes in chunks of ``sources.BATCH`` lattices)."""
     from .analysis import linear_systems
-    from .sources import BATCH
 
     if lattice_per_point(ac, [name for name, _ in varies]):
         chunk = min(chunk, BATCH)
@@ -246,7 +223,7 @@ def _geometry_static(ac: Aircraft, values: dict):
     """The geometry build-up's static stability at the points (Mach from each point's speed and atmosphere)."""
     from .core.static import static_stability
 
-    cfg = _swept_geometry(ac.geometry, values)
+    cfg = swept_geometry(ac.geometry, values)
     if ac.flight is not None and any(k in values for k in ("speed", "mach", "altitude", "density")):
         cfg = cfg._replace(mach=_mach(ac, values))
     try:
@@ -275,13 +252,3 @@ def _batch_modes(A, states, n):
         w, names = batch.modes_batch(A[None], states)
         return np.repeat(w, n, axis=0), np.repeat(names, n, axis=0)
     return batch.modes_batch(A, states)
-
-
-def _swept_geometry(cfg, values: dict):
-    """The configuration with the swept geometry values (arrays, SI) put in."""
-    fields = {SWEEP_GEOMETRY[k][0]: v for k, v in values.items() if k in SWEEP_GEOMETRY and k[:9] != "fuselage."}
-    if cfg.fuselage is not None and ("fuselage.length" in values or "fuselage.width" in values):
-        L, w, p = cfg.fuselage
-        L_new = values.get("fuselage.length", L)
-        fields["fuselage"] = (L_new, values.get("fuselage.width", w), p * L / L_new)  # the wing root stays put
-    return cfg._replace(**fields)

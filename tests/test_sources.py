@@ -15,7 +15,7 @@ from conftest import run
 
 from stabcli import load_aircraft, modes
 from stabcli.core.static import static_stability
-from stabcli.sweeping import _swept_geometry
+from stabcli.sources import swept_geometry
 
 TRAINER = Path("aircraft/avl")
 
@@ -112,7 +112,7 @@ def test_a_bigger_tail_moves_the_short_period_and_the_neutral_point():
     base, big = _points("--vary", "horizontal_tail.area=136.57:163.884:2")
     c = 8.324
     shift_lattice = (big["static_margin"] - base["static_margin"]) * c
-    build_up = [static_stability(_swept_geometry(ac.geometry, {"horizontal_tail.area": S})).neutral_point
+    build_up = [static_stability(swept_geometry(ac.geometry, {"horizontal_tail.area": S})).neutral_point
                 for S in (136.57, 163.884)]  # fmt: skip
     shift_build_up = build_up[1] - build_up[0]
     assert shift_build_up > 0 and shift_build_up / 2 < shift_lattice < 2 * shift_build_up

@@ -81,7 +81,7 @@ def derivatives(
 ):  # fmt: skip
     """Every stability derivative the analysis uses, where it comes from (the file, the vortex lattice, the
     fuselage and downwash-lag build-up), and the lattice's estimate beside it."""
-    from .. import sources
+    from ..inventory import derivative_rows
     from ..report.common import to_json
     from ..report.derivatives import (
         derivatives_csv,
@@ -92,7 +92,7 @@ def derivatives(
     )
 
     aircraft = _load_all(files)
-    results = [(ac, *_analyse(sources.derivative_rows, ac, method.value)) for ac in aircraft]
+    results = [(ac, *_analyse(derivative_rows, ac, method.value)) for ac in aircraft]
     if format is DerivativesFormat.yaml:
         sys.stdout.write("\n".join(derivatives_yaml(ac, rows, est) for ac, rows, est in results))
     elif format is DerivativesFormat.json:

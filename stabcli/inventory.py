@@ -1,0 +1,50 @@
+"""`stabcli derivatives`: every derivative the analysis uses, with where it comes from, and the vortex lattice's
+estimate beside it."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from .airplane import airframe
+from .errors import AnalysisError
+from .model.aircraft import Aircraft
+from .sources import COEFFICIENT_KEYS, CONTROL_KEYS, Estimate, estimate, has_lattice
+
+
+class Row(NamedTuple):
+    key: str
+    value: float | None  # the value the analysis uses (SI, per rad), None where the file gives none
+    source: str  # where it comes from
+    lattice: float | None  # the lattice's estimate beside it, where the file has a geometry
+
+
+def derivative_rows(ac: Aircraft, method: str = "vlm") -> tuple[list[Row], Estimate | None]:
+    """Every stability-axis coefficient derivative and control derivative the analysis uses, with its source,
+    and the lattice's estimate beside it where the file has a geometry (``method``: 'vlm' or 'avl')."""
+    est = ac.estimate if ac.estimate is not None and ac.estimate.method == method else None
+    if est is None and has_lattice(ac) and ac.flight is not None and ac.mass is not None:
+        est = estimate(ac, method=method)
+    used, source = {}, {}
+    if ac.estimate is not None:  # the derivatives are the lattice's (the built-in one's: what the analysis uses)
+        own = ac.estimate
+        used, source = {**own.coefficients, **own.controls}, dict(own.sources)
+    elif ac.aero is not None:
+        if ac.aero.form == "coefficients" or (ac.reference is not None and ac.inertia is not None):
+            used = dict(airframe(ac).coefficients)
+            given = set(ac.aero.values)
+            how = "given" if ac.aero.form == "coefficients" else f"given ({ac.aero.form}, {ac.aero.axes} axes)"
+            source = {k: how if ac.aero.form != "coefficients" or k in given else "0 (not given)" for k in used}
+            if "CL" not in given and ac.aero.form == "coefficients":
+                source["CL"] = "level flight: W cos(gamma)/(q S)"
+        else:
+            raise AnalysisError(f"{ac.file}: {ac.aero.form} derivatives are shown as coefficients with "
+                                "`reference:` and `mass: inertia:`")  # fmt: skip
+        for k, v in (ac.controls.derivatives if ac.controls else {}).items():
+            used[k], source[k] = v, "given (controls)"
+    else:
+        raise AnalysisError(f"{ac.file}: has no derivatives and no geometry to estimate them from")
+    lattice = {**est.coefficients, **est.controls} if est is not None else {}
+    keys = [k for k in (*COEFFICIENT_KEYS, *[k for k in used if k not in COEFFICIENT_KEYS], *CONTROL_KEYS)
+            if k in used or k in lattice]  # fmt: skip
+    rows = [Row(k, used.get(k), source.get(k, "not given"), lattice.get(k)) for k in dict.fromkeys(keys)]
+    return rows, est
