@@ -317,6 +317,74 @@ def trim(
     )
 
 
+class LatticeTrimResult(NamedTuple):
+    """A lattice airplane's trimmed state (``airplane.point``, trimmed by the lattice), SI and radians."""
+
+    file: str
+    name: str
+    units: str
+    cl_source: str  # where the trimmed CL came from
+    speed: float  # [m/s] (the file's, or the one that flies the given CL)
+    CL: float
+    CD: float
+    alpha_body: float  # [rad], of the lattice's x-axis
+    control: str | None  # the pitch control that trims (by its role), None when the lattice has none
+    deflection: float | None  # [rad] of that control
+    thrust: float  # [N]: the drag and the weight along the path
+    attitude: float  # pitch attitude theta = alpha + gamma [rad]
+    cg: float  # station [m]
+    static_margin: float  # [c]
+    neutral_point: float  # station [m]
+    cg_for_margin: tuple[float, float] | None  # (static margin, c.g. station [m]) asked for
+
+
+def lattice_trim(ac: Aircraft, CL: float | None = None, x_cg: float | None = None,
+                 static_margin: float | None = None) -> LatticeTrimResult:  # fmt: skip
+    """The airplane of a `lattice` section trimmed by its lattice (alpha and the pitch control for lift =
+    W cos(gamma) and Cm = 0 about the c.g.; ``equilibrium``): at the file's condition, at the c.g. station x_cg
+    [m], at the station that gives ``static_margin`` [c], or at the speed that flies ``CL``."""
+    from . import airplane
+
+    if ac.estimate is None:
+        raise AnalysisError(f"{ac.file}: the lattice trim needs `mass` (with the inertias) and `flight`")
+    if x_cg is not None and static_margin is not None:
+        raise ValueError("give x_cg or static_margin, not both")
+    f, r, W = ac.flight, ac.reference, ac.mass * ac.gravity
+    target = None
+    if static_margin is not None:
+        x_np = derivative_static(ac)["neutral_point"]
+        target = (static_margin, x_np - static_margin * r.chord)
+        x_cg = target[1]
+    values = {"speed": f.speed}
+    source = "level flight"
+    if CL is not None:
+        if CL <= 0:
+            raise AnalysisError(f"{ac.file}: no trim at CL {CL:g}: level flight needs a positive lift")
+        values["speed"] = math.sqrt(2 * W * math.cos(f.gamma0) / (f.density * r.area * CL))
+        source = "given; flown at the speed that gives it"
+    own = airplane.cg_station(ac)
+    if x_cg is not None:
+        values["cg"] = x_cg - own
+    p = airplane.point(ac, values)
+    t = {k: float(np.ravel(v)[0]) for k, v in p.trim.items()}
+    V = values["speed"]
+    thrust = t["CD"] * 0.5 * f.density * V**2 * r.area + W * math.sin(f.gamma0)
+    station = own if x_cg is None else x_cg
+    sm = float(np.ravel(p.static_margin)[0])
+    pitch = next(iter(_pitch_controls(ac)), None)
+    return LatticeTrimResult(ac.file, ac.name, ac.units, source, V, t["CL"], t["CD"], t["alpha_body"], pitch,
+                             t.get("elevator"), thrust, t["alpha_body"] + f.gamma0, station, sm,
+                             station + sm * r.chord, target)  # fmt: skip
+
+
+def _pitch_controls(ac: Aircraft) -> list[str]:
+    """The lattice's controls that trim in pitch (by role: ``core.vlm.role``)."""
+    from .core.vlm import role
+    from .core.vlm.geometry import control_names
+
+    return [n for n in control_names(ac.lattice.surfaces) if role(n) == "elevator"][:1]
+
+
 class ScaleResult(NamedTuple):
     file: str
     name: str

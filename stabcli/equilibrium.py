@@ -90,7 +90,27 @@ def lattice_states(ac, V, rho, m, gamma, mach, cg_aft=0.0) -> LatticeStates:
         if np.any(cg_aft[s] != 0):
             sol = solver.moved(sol, point)
         parts.append(_analysed(model, sol, CL[s]))
-    return _states(ac, model, parts, rho, cg_aft)
+    states = _states(ac, model, parts, rho, cg_aft)
+    _check(ac, states, V, CL)
+    return states
+
+
+ALPHA_MAX = 20.0  # [deg] beyond this a lattice (attached, linear flow) trim is not believed
+TRIM_RESIDUAL = 1e-8  # |CL - target| and |Cm| left by the Newton iteration
+
+
+def _check(ac, states: LatticeStates, V, CL):
+    """No trim (AnalysisError, exit 3) where the Newton iteration did not converge or the trim is at an angle of
+    attack no attached-flow lattice describes."""
+    bad = (np.abs(states.residual).max(-1) > TRIM_RESIDUAL) | (np.abs(np.degrees(states.alpha)) > ALPHA_MAX)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        why = (
+            f"alpha {np.degrees(states.alpha[i]):.3g} deg is beyond the +-{ALPHA_MAX:g} deg of attached flow"
+            if abs(np.degrees(states.alpha[i])) > ALPHA_MAX
+            else "the lattice's trim did not converge"
+        )
+        raise AnalysisError(f"{ac.file}: no trim at {V[i]:.4g} m/s (CL {CL[i]:.4g}): {why}")  # fmt: skip
 
 
 def _analysed(model: _Model, sol, CL):

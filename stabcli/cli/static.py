@@ -130,22 +130,31 @@ def trim(
     json_array: ArrayOption = False,
 ):
     """Trim: tail incidence or elevator and angle of attack for Cm = 0 (at a c.g. or a static margin); c.g. range.
+    A file with a `lattice` section is trimmed by its lattice: alpha, the pitch control, drag, thrust, attitude.
 
     Exits 3 when the airplane cannot be trimmed within its limits."""
     from .. import analysis
-    from ..report.static import trim_dict, trim_sections
+    from ..report.static import lattice_trim_dict, lattice_trim_sections, trim_dict, trim_sections
 
     if cg is not None and static_margin is not None:
         raise typer.BadParameter("give --cg or --static-margin, not both", param_hint="--cg/--static-margin")
     aircraft = _load_all(files)
     how = None if control is Control.auto else control.value
-    results = [
-        _analyse(analysis.trim, ac, cl, _length(ac, cg), static_margin, min_static_margin, how) for ac in aircraft
-    ]
+    results = []
+    for ac in aircraft:
+        if ac.lattice is not None and (ac.estimate is not None or ac.geometry is None):
+            if how == "incidence":
+                raise typer.BadParameter(f"{ac.file}: a lattice is trimmed by its pitch control, not a tail "
+                                         "incidence", param_hint="--control")  # fmt: skip
+            r = _analyse(analysis.lattice_trim, ac, cl, _length(ac, cg), static_margin)
+            results.append((r, lattice_trim_sections, lattice_trim_dict))
+        else:
+            r = _analyse(analysis.trim, ac, cl, _length(ac, cg), static_margin, min_static_margin, how)
+            results.append((r, trim_sections, trim_dict))
     _emit(
         format,
-        [(r.name, r.file, trim_sections(r)) for r in results],
-        [trim_dict(r) for r in results],
+        [(r.name, r.file, sections(r)) for r, sections, _ in results],
+        [as_dict(r) for r, _, as_dict in results],
         json_array,
     )
 

@@ -185,6 +185,37 @@ def trim_dict(r) -> dict:
     }
 
 
+def lattice_trim_sections(r) -> list:
+    """`trim` of a lattice airplane (analysis.LatticeTrimResult)."""
+    from ..model.spec import FORCE, SPEED
+
+    deg, u = math.degrees, r.units
+    rows = [(f"CL to trim ({r.cl_source})", r.CL, ""), ("speed", r.speed / SPEED.factor(u), SPEED.symbol(u)),
+            ("trimmed by", f"the vortex lattice: alpha and {r.control or 'no pitch control'}", ""),
+            ("body alpha (the lattice's x-axis)", deg(r.alpha_body), "deg")]  # fmt: skip
+    if r.control is not None:
+        rows.append((f"{r.control} (control variable)", deg(r.deflection), "deg"))
+    rows += [("CD (lattice near field + profile)", r.CD, ""), ("thrust (drag and weight along the path)",
+             r.thrust / FORCE.factor(u), FORCE.symbol(u)), ("pitch attitude theta", deg(r.attitude), "deg")]  # fmt: skip
+    cg = [_station(u, "c.g. station", r.cg), ("static margin", r.static_margin, "c"),
+          _station(u, "neutral point", r.neutral_point)]  # fmt: skip
+    if r.cg_for_margin is not None:
+        cg.insert(0, _station(u, f"c.g. for a static margin of {r.cg_for_margin[0]:g} (trimmed there)",
+                              r.cg_for_margin[1]))  # fmt: skip
+    cg.append(("c.g. limits", "not found: the lattice's controls have no travel limits", ""))
+    return [("trim", rows), ("c.g.", cg)]
+
+
+def lattice_trim_dict(r) -> dict:
+    return {
+        "file": r.file, "name": r.name, "method": "lattice", "control": r.control, "CL": r.CL, "CD": r.CD,
+        "speed": r.speed, "alpha_body": r.alpha_body, "elevator": r.deflection, "thrust": r.thrust,
+        "attitude": r.attitude, "cg": r.cg, "neutral_point": r.neutral_point, "static_margin": r.static_margin,
+        "cg_for_static_margin": None if r.cg_for_margin is None
+        else {"static_margin": r.cg_for_margin[0], "cg": r.cg_for_margin[1]},
+    }  # fmt: skip
+
+
 SCALE_ROWS = (
     ("span", "length"), ("area", "area"), ("chord", "length"), ("mass", "mass"), ("weight", "force"),
     ("Ixx", "inertia"), ("Iyy", "inertia"), ("Izz", "inertia"), ("Ixz", "inertia"), ("speed", "speed"),

@@ -153,7 +153,7 @@ def test_a_speed_sweep_interpolated_in_mach_keeps_the_lattice_exact():
 
 
 def test_a_lattice_airplane_turns_its_inertias_by_the_trimmed_alpha():
-    """The trainer's lattice trims at alpha ~ 1.6 deg; its body-axis inertias are turned into those stability
+    """The trainer's lattice trims at alpha 0.92 deg; its body-axis inertias are turned into those stability
     axes (here with numpy: J_s = C J C^T, C the nose-down turn by alpha), not held at alpha = 0."""
     ac = sources.resolve(load_aircraft(str(TRAINER)))
     alpha = ac.estimate.alpha
@@ -219,3 +219,46 @@ def test_static_of_a_lattice_file_gives_avls_neutral_point(avl, cg):
     assert r.derivatives["neutral_point"] == pytest.approx(theirs.neutral_point, abs=0.002 * ref.c)
     assert r.derivatives["static_margin"] == pytest.approx((theirs.neutral_point - ref.point[0]) / ref.c,
                                                             abs=0.002)  # fmt: skip
+
+
+def test_trim_of_an_imported_avl_file_gives_avls_elevator(avl, tmp_path):
+    """`import avl` of AVL's trainer (.avl, .mass, .run), then `trim`: the elevator and alpha of AVL's own trim
+    of that run case (CL 0.3971 from the weight, Cm = 0 by the elevator; OptVL) within 0.05 deg, the issue's
+    tolerance. (stabcli flies the file at Mach 0.032, that of 11 m/s in the standard atmosphere of its density;
+    the run case says Mach 0: the import drops it, issue 16. At the same Mach the two agree to 1e-6 deg.)"""
+    import json
+
+    from conftest import run
+
+    from stabcli import equilibrium
+
+    folder = ROOT / "aircraft" / "avl"
+    out = tmp_path / "trainer.yaml"
+    r = run("import", "avl", str(folder / "trainer.avl"), "--mass", str(folder / "trainer.mass"), "--run",
+            str(folder / "trainer.run"), "-o", str(out))  # fmt: skip
+    assert r.exit_code == 0, r.stderr
+    doc = json.loads(run("trim", str(out), "-f", "json").stdout)
+    ac = sources.resolve(load_aircraft(str(out)))
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    theirs, _ = avl.avl_analysis(surfaces, ref, mach=0.0, CL=doc["CL"], cd0=cd0, options=options)
+    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(theirs.deflections["elevator"]), abs=0.05)
+    assert math.degrees(doc["alpha_body"]) == pytest.approx(math.degrees(theirs.alpha), abs=0.05)
+    mach = float(equilibrium.mach_number(ac, ac.flight.speed, ac.flight.density, ac.flight.altitude))
+    same, _ = avl.avl_analysis(surfaces, ref, mach=mach, CL=doc["CL"], cd0=cd0, options=options)
+    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(same.deflections["elevator"]), abs=1e-6)
+    W = ac.mass * ac.gravity
+    assert doc["thrust"] == pytest.approx(doc["CD"] / doc["CL"] * W, rel=1e-12)  # level flight: T = D
+
+
+def test_trim_of_a_lattice_file_at_a_cl_flies_the_speed_for_it():
+    """`trim --cl 0.6` of a lattice file: the lattice trimmed at the speed sqrt(2 W / (rho S CL)) that flies it
+    (the weight is the file's), so its CL is 0.6 to the trim's 1e-12; `--control incidence` is refused (exit 2)."""
+    import json
+
+    from conftest import run
+
+    doc = json.loads(run("trim", str(TRAINER), "--cl", "0.6", "-f", "json").stdout)
+    assert doc["CL"] == pytest.approx(0.6, rel=1e-12)
+    assert doc["speed"] == pytest.approx(math.sqrt(2 * 1.2 * 9.81 / (1.225 * 0.4 * 0.6)), rel=1e-12)
+    r = run("trim", str(TRAINER), "--control", "incidence")
+    assert r.exit_code == 2 and r.stdout == "" and "pitch control" in r.stderr
