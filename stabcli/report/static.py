@@ -195,8 +195,9 @@ def lattice_trim_sections(r) -> list:
             ("body alpha (the lattice's x-axis)", deg(r.alpha_body), "deg")]  # fmt: skip
     if r.control is not None:
         rows.append((f"{r.control} (control variable)", deg(r.deflection), "deg"))
-    rows += [("CD (lattice near field + profile)", r.CD, ""), ("thrust (drag and weight along the path)",
-             r.thrust / FORCE.factor(u), FORCE.symbol(u)), ("pitch attitude theta", deg(r.attitude), "deg")]  # fmt: skip
+    rows += [("CD (lattice near field + profile)", r.CD, ""),
+             ("thrust (drag and weight along the path)", r.thrust / FORCE.factor(u), FORCE.symbol(u)),
+             ("pitch attitude theta", deg(r.attitude), "deg")]  # fmt: skip
     cg = [_station(u, "c.g. station", r.cg), ("static margin", r.static_margin, "c"),
           _station(u, "neutral point", r.neutral_point)]  # fmt: skip
     if r.cg_for_margin is not None:
