@@ -28,6 +28,12 @@ HELD = (
     "Cm_alphadot, the lateral set, the Mach derivatives CL_u, CD_u, Cm_u), because the file gives them at one "
     "condition only; the inertia tensor about the c.g. (only turned into each point's stability axes)"
 )
+HELD_WITH_LATTICE = (
+    "every coefficient derivative but the drag's moves by its geometry's vortex lattice's change from the file's "
+    "condition to the point's (trimmed there, at its Mach number: lift-dependent ones such as Cl_r and Cn_p move "
+    "with CL); held: that change beyond Mach 0.95, and the inertia tensor about the c.g. (only turned into each "
+    "point's stability axes)"
+)
 
 
 class Point(NamedTuple):
@@ -199,6 +205,8 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     inc = sources.increments(ac, values)
     if ac.estimate is not None and (retrim or moved) and not inc:
         return _lattice_point(ac, values, derivs, a, apparent)
+    if retrim and ac.estimate is None and sources.has_lattice(ac) and ac.lattice is None:
+        inc = _added(inc, _condition_increments(ac, values))
     # a file that can be re-trimmed is, for a c.g. move too (the elevator holds the moment about the new c.g.)
     retrimmable = r is not None and ac.inertia is not None
     if retrim or inc or ac.aero.form == "coefficients" or (moved and retrimmable):
@@ -226,6 +234,19 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
         ds = linear.rotate_derivatives(d, alpha_x) if alpha_x else d
         sm = cond.static_margin(ds, r.chord, f.alpha0)
     return Point(d, m, (Ixx, Iyy, Izz, Ixz), V, rho, gamma, alpha_x, ac.gravity, None, sm)
+
+
+def _condition_increments(ac: Aircraft, values: dict) -> dict:
+    """The lattice's change of the derivatives from the file's condition to the points (``equilibrium``)."""
+    from . import equilibrium
+
+    V, rho, m, gamma = flight_values(ac, values)
+    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
+    return equilibrium.condition_increments(ac, V, rho, m, gamma, equilibrium.mach_number(ac, V, rho, h))
+
+
+def _added(a: dict, b: dict) -> dict:
+    return {k: a.get(k, 0.0) + b.get(k, 0.0) for k in {**a, **b}}
 
 
 def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) -> Point:

@@ -49,28 +49,33 @@ class _Model(NamedTuple):
     solutions: dict  # Mach number -> core.vlm.solver.Solution (the factorisations made so far)
 
 
-_MODELS: list = []  # [(estimate, _Model)]: the lattice of the airplane last flown, factorised once per Mach
+_MODELS: list = []  # [(the file's geometry, _Model)]: the lattice last flown, factorised once per Mach
 
 
 def _model(ac) -> _Model:
     from . import sources
     from .core import vlm
 
-    for est, model in _MODELS:
-        if est is ac.estimate:
+    key = (ac.lattice, ac.geometry, ac.planform)
+    for known, model in _MODELS:
+        if all(a is b for a, b in zip(known, key, strict=True)):
             return model
     surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
     model = _Model(surfaces, ref, cd0, options, vlm.build_lattice(surfaces), {})
-    _MODELS[:] = [(ac.estimate, model)]
+    _MODELS[:] = [(key, model)]
     return model
 
 
 def lattice_states(ac, V, rho, m, gamma, mach, cg_aft=0.0) -> LatticeStates:
     """The lattice airplane ``ac`` (``sources.resolve`` gave it ``estimate``) trimmed at each condition: true
     airspeed V [m/s], density rho [kg/m^3], mass m [kg], flight-path angle gamma [rad], Mach number, and the c.g.
-    cg_aft [m] aft of the file's along the lattice's x-axis; arrays of one shape (n,) or floats."""
-    from .core.vlm import solver
+    cg_aft [m] aft of the file's along the lattice's x-axis; arrays of one shape (n,) or floats.
 
+    The trimmed state depends on the condition through CL = W cos(gamma)/(q S), the Mach number and the c.g. only
+    (the density adds the apparent mass, which is exact for any). Up to ``GRID_MIN`` points each is trimmed;
+    beyond, the lattice is trimmed on a Chebyshev grid of those three over the points' range and every output is
+    interpolated from it (its error is checked, about 1e-10, in the tests): a million-point sweep then costs a few
+    hundred trims."""
     model = _model(ac)
     V, rho, m, gamma, mach, cg_aft = np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in (
         V, rho, m, gamma, mach, cg_aft)))  # fmt: skip
@@ -78,39 +83,103 @@ def lattice_states(ac, V, rho, m, gamma, mach, cg_aft=0.0) -> LatticeStates:
         bad = mach[(mach < 0) | (mach >= 1)][0]
         raise AnalysisError(f"{ac.file}: the vortex lattice is subsonic (Prandtl-Glauert): Mach {bad:.4g} is not "
                             "in [0, 1)")  # fmt: skip
+    CL = m * ac.gravity * np.cos(gamma) / (0.5 * rho * V**2 * model.ref.S)
+    grid = _grid(CL, mach, cg_aft) if CL.size > GRID_MIN else None
+    if grid is None:
+        c, alpha, control, x_np, residual = _trimmed(ac, model, CL, mach, cg_aft)
+        _check(ac, alpha, residual, CL)
+    else:
+        c, alpha, control, x_np, residual = _trimmed(
+            ac, model, *(g.ravel() for g in np.meshgrid(*grid, indexing="ij"))
+        )
+        _check(ac, alpha, residual, np.meshgrid(*grid, indexing="ij")[0].ravel())
+        L = [_basis(nodes, x) for nodes, x in zip(grid, (CL, mach, cg_aft), strict=True)]
+        shape = tuple(g.size for g in grid)
+        c = {k: _interpolate(v.reshape(shape), L) for k, v in c.items()}
+        alpha, x_np = (_interpolate(v.reshape(shape), L) for v in (alpha, x_np))
+        if control is not None:
+            control = (control[0], _interpolate(control[1].reshape(shape), L))
+        residual = np.broadcast_to(residual.max(0), (CL.size, 2))
+    apparent = None
+    if model.options.apparent_mass:
+        from .core.vlm import apparent_mass_terms
+
+        apparent = apparent_mass_terms(model.lattice, rho, alpha)
+    return LatticeStates(c, alpha, control, x_np, apparent, residual)
+
+
+GRID_MIN = 2000  # points beyond which the trim is interpolated from a grid of trims
+GRID_NODES = (12, None, 8)  # Chebyshev nodes in CL, Mach (``solver.mach_nodes``, at most 16) and c.g.
+
+
+def _grid(CL, mach, cg_aft) -> tuple:
+    """Chebyshev nodes on the range of each of CL, Mach and c.g. (one node where it does not vary)."""
+    from .core.vlm.solver import mach_nodes
+
+    out = []
+    for x, n in zip((CL, mach, cg_aft), GRID_NODES, strict=True):
+        low, high = float(x.min()), float(x.max())
+        if high - low < 1e-12 * max(1.0, abs(high)):
+            out.append(np.array([low]))
+        elif n is None:
+            out.append(mach_nodes(low, high, most=16))
+        else:
+            k = np.arange(n)
+            out.append(0.5 * (low + high) + 0.5 * (high - low) * np.cos(np.pi * (2 * k + 1) / (2 * n)))
+    return tuple(out)
+
+
+def _basis(nodes, x):
+    from .core.vlm.solver import lagrange
+
+    return lagrange(nodes, x) if nodes.size > 1 else np.ones((x.size, 1))
+
+
+def _interpolate(values, L, chunk: int = 50_000):
+    """Tensor-product Lagrange interpolation of ``values`` (nCL, nM, nX) at the points (bases L, each (n, k))."""
+    out = np.empty(L[0].shape[0])
+    for s in range(0, out.size, chunk):
+        a, b, c = (x[s : s + chunk] for x in L)
+        out[s : s + chunk] = np.einsum("pi,pj,pk,ijk->p", a, b, c, values, optimize=True)
+    return out
+
+
+def _trimmed(ac, model: _Model, CL, mach, cg_aft):
+    """(coefficients, alpha, (pitch control, deflection), neutral point, residual) of each condition, trimmed by
+    the lattice in chunks: the factorisations at the distinct (or Chebyshev) Mach numbers, the reference moved to
+    each c.g. (``solver.moved``), one batched Newton trim."""
+    from .core.vlm import solver
+
     ref = model.ref
-    CL = m * ac.gravity * np.cos(gamma) / (0.5 * rho * V**2 * ref.S)
     span = (float(mach.min()), float(mach.max()))
     parts = []
-    for start in range(0, V.size, CHUNK):
+    for start in range(0, CL.size, CHUNK):
         s = slice(start, start + CHUNK)
         sol = solver.at_mach(model.lattice, mach[s], ref.point, model.options, span=span, cache=model.solutions)
-        point = np.stack([ref.point[0] + cg_aft[s], np.full(cg_aft[s].shape, ref.point[1]),
-                          np.full(cg_aft[s].shape, ref.point[2])], -1)  # fmt: skip
         if np.any(cg_aft[s] != 0):
-            sol = solver.moved(sol, point)
+            x = cg_aft[s]
+            sol = solver.moved(sol, np.stack([ref.point[0] + x, np.full(x.shape, ref.point[1]),
+                                              np.full(x.shape, ref.point[2])], -1))  # fmt: skip
         parts.append(_analysed(model, sol, CL[s]))
-    states = _states(ac, model, parts, rho, cg_aft)
-    _check(ac, states, V, CL)
-    return states
+    return _assembled(ac, model, parts, cg_aft)
 
 
 ALPHA_MAX = 20.0  # [deg] beyond this a lattice (attached, linear flow) trim is not believed
 TRIM_RESIDUAL = 1e-8  # |CL - target| and |Cm| left by the Newton iteration
 
 
-def _check(ac, states: LatticeStates, V, CL):
+def _check(ac, alpha, residual, CL):
     """No trim (AnalysisError, exit 3) where the Newton iteration did not converge or the trim is at an angle of
     attack no attached-flow lattice describes."""
-    bad = (np.abs(states.residual).max(-1) > TRIM_RESIDUAL) | (np.abs(np.degrees(states.alpha)) > ALPHA_MAX)
+    bad = (np.abs(residual).max(-1) > TRIM_RESIDUAL) | (np.abs(np.degrees(alpha)) > ALPHA_MAX)
     if np.any(bad):
         i = int(np.argmax(bad))
         why = (
-            f"alpha {np.degrees(states.alpha[i]):.3g} deg is beyond the +-{ALPHA_MAX:g} deg of attached flow"
-            if abs(np.degrees(states.alpha[i])) > ALPHA_MAX
+            f"alpha {np.degrees(alpha[i]):.3g} deg is beyond the +-{ALPHA_MAX:g} deg of attached flow"
+            if abs(np.degrees(alpha[i])) > ALPHA_MAX
             else "the lattice's trim did not converge"
         )
-        raise AnalysisError(f"{ac.file}: no trim at {V[i]:.4g} m/s (CL {CL[i]:.4g}): {why}")  # fmt: skip
+        raise AnalysisError(f"{ac.file}: no trim at CL {CL[i]:.4g}: {why}")
 
 
 def _analysed(model: _Model, sol, CL):
@@ -120,11 +189,11 @@ def _analysed(model: _Model, sol, CL):
                        solution=sol)  # fmt: skip
 
 
-def _states(ac, model: _Model, parts, rho, cg_aft) -> LatticeStates:
+def _assembled(ac, model: _Model, parts, cg_aft) -> tuple:
     """The trimmed analyses as stabcli's coefficient keys (``sources._assemble``'s for the file's condition),
-    with the parametric geometry's fuselage term and tail lag at each c.g., and the apparent mass."""
+    with the parametric geometry's fuselage term and tail lag at each c.g."""
     from .core import static
-    from .core.vlm import apparent_mass_terms, parametric, role
+    from .core.vlm import parametric, role
     from .sources import COEFFICIENT_KEYS, CONTROL_KEYS
 
     def joined(get):
@@ -143,11 +212,30 @@ def _states(ac, model: _Model, parts, rho, cg_aft) -> LatticeStates:
     names = list(model.lattice.controls)
     pitch = next((n for n in names if role(n) == "elevator"), None)
     control = (pitch, joined(lambda a: a.deflections[pitch])) if pitch is not None else None
-    apparent = None
-    if model.options.apparent_mass:
-        apparent = apparent_mass_terms(model.lattice, rho, alpha)
     residual = np.concatenate([np.reshape(a.trim_residual, (-1, 2)) for a in parts])
-    return LatticeStates(c, alpha, control, x_np, apparent, residual)
+    return c, alpha, control, x_np, residual
+
+
+MACH_HELD = 0.95  # beyond it a derivative file's lattice increments are not added (Prandtl-Glauert fails)
+
+
+def condition_increments(ac, V, rho, m, gamma, mach) -> dict:
+    """For a derivative file with a geometry a lattice can be built from: the lattice's change of every
+    coefficient derivative (but CL and CD, which the trim gives) from the file's condition to the points, at the
+    file's c.g. (the c.g. move is exact kinematics), so that lift- and Mach-dependent derivatives (Cl_r, Cn_p,
+    CL_alpha, ...) move with the condition; {key: (n,)}. Zero at points beyond Mach ``MACH_HELD``."""
+    f = ac.flight
+    V, rho, m, gamma, mach = np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in (
+        V, rho, m, gamma, mach)))  # fmt: skip
+    ok = mach < MACH_HELD
+    file_mach = mach_number(ac, f.speed, f.density, f.altitude)
+    ref = lattice_states(ac, f.speed, f.density, ac.mass, f.gamma0, file_mach).coefficients
+    out = {k: np.zeros(mach.shape) for k in ref if k not in ("CL", "CD")}
+    if np.any(ok):
+        at = lattice_states(ac, V[ok], rho[ok], m[ok], gamma[ok], mach[ok]).coefficients
+        for k in out:
+            out[k][ok] = at[k] - ref[k]
+    return out
 
 
 def mach_number(ac, V, rho, altitude):

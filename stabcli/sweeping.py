@@ -139,7 +139,7 @@ def notes(ac: Aircraft, names: list[str]) -> list[str]:
         out.append(f"re-trimmed at every point ({', '.join(retrim)} vary): CL = W cos(gamma)/(q S){cl}; "
                    f"{pitch}; CD from {drag}; thrust holds the drag and the weight along the path; the inertias "
                    "turn with alpha")  # fmt: skip
-        out.append(airplane.HELD)
+        out.append(airplane.HELD_WITH_LATTICE if has_lattice(ac) and ac.lattice is None else airplane.HELD)
     if "cg" in names and ac.aero is not None:
         out.append("c.g.: every derivative moves to the new moment reference (lateral too), and the airplane is "
                    "re-trimmed there: the moment the moved c.g. creates is the trim control's, whose speed "

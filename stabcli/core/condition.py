@@ -143,16 +143,16 @@ def retrimmed(af: Airframe, cond: Condition) -> tuple[dict, object, object]:
     dCL = CL - c0["CL"]
     a = np.asarray(cond.cg_aft, dtype=float)
     d_e = None
-    if af.elevator is not None and np.all(CL_alpha * af.elevator[2] - af.elevator[0] * Cm_alpha != 0):
+    if af.elevator is not None and np.all(np.asarray(CL_alpha * af.elevator[2] - af.elevator[0] * Cm_alpha) != 0):
         CL_de, _, Cm_de = af.elevator
         det = CL_alpha * Cm_de - CL_de * Cm_alpha
-        d_alpha = dCL / CL_alpha if CL_alpha else 0.0 * CL
+        d_alpha = _ratio(dCL, CL_alpha)
         for _ in range(3):
             moment = -(a / af.c) * C_W * np.cos(af.alpha_body + d_alpha + cond.gamma)
             d_alpha = (dCL * Cm_de - CL_de * moment) / det
             d_e = (CL_alpha * moment - Cm_alpha * dCL) / det
     else:
-        d_alpha = dCL / CL_alpha if CL_alpha else 0.0 * CL
+        d_alpha = _ratio(dCL, CL_alpha)
     out = {**c0, "CL": CL}
     if af.polar is not None:
         CD0, k = af.polar
@@ -163,6 +163,13 @@ def retrimmed(af: Airframe, cond: Condition) -> tuple[dict, object, object]:
     if af.thrust_exponent is not None:
         out["CT_u"] = (af.thrust_exponent - 2) * (out["CD"] + C_W * np.sin(cond.gamma))
     return out, af.alpha_body + d_alpha, d_e
+
+
+def _ratio(a, b):
+    """a / b, 0 where b is 0 (a slope the file does not give); a float for floats."""
+    a, b = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float))
+    out = np.divide(a, b, out=np.zeros(a.shape), where=b != 0)
+    return float(out) if out.ndim == 0 else out
 
 
 def trimmed_transfer(d: dict, dx, dz, W, theta, V, alpha_x=0.0) -> dict:

@@ -262,3 +262,52 @@ def test_trim_of_a_lattice_file_at_a_cl_flies_the_speed_for_it():
     assert doc["speed"] == pytest.approx(math.sqrt(2 * 1.2 * 9.81 / (1.225 * 0.4 * 0.6)), rel=1e-12)
     r = run("trim", str(TRAINER), "--control", "incidence")
     assert r.exit_code == 2 and r.stdout == "" and "pitch control" in r.stderr
+
+
+def test_a_large_sweep_interpolates_the_trim_from_a_grid_of_trims():
+    """Beyond ``GRID_MIN`` points the trim is interpolated on a Chebyshev grid in (CL, Mach, c.g.): for a
+    3,000-point speed and c.g. sweep of the trainer, the derivatives, alpha and elevator at a few points equal the
+    lattice trimmed there directly within 1e-9 (rel) or 1e-10."""
+    from stabcli import equilibrium
+
+    ac = sources.resolve(load_aircraft(str(TRAINER)))
+    n = equilibrium.GRID_MIN + 1000
+    V = np.linspace(8.0, 16.0, n)
+    cg = np.linspace(-0.01, 0.01, n)[::-1]
+    rho = ac.flight.density
+    mach = equilibrium.mach_number(ac, V, rho, None)
+    big = equilibrium.lattice_states(ac, V, rho, ac.mass, 0.0, mach, cg)
+    pick = np.array([0, 1234, n - 1])
+    few = equilibrium.lattice_states(ac, V[pick], rho, ac.mass, 0.0, mach[pick], cg[pick])
+    for k, v in few.coefficients.items():
+        assert big.coefficients[k][pick] == pytest.approx(v, rel=1e-9, abs=1e-10), k
+    assert big.alpha[pick] == pytest.approx(few.alpha, rel=1e-10)
+    assert big.pitch_control[1][pick] == pytest.approx(few.pitch_control[1], rel=1e-10)
+
+
+def test_a_derivative_file_with_a_geometry_moves_its_derivatives_with_the_lattice():
+    """The 747 (derivatives of Etkin & Reid, and a parametric geometry) flown 10 % slower: every coefficient
+    derivative moves by the lattice's change from the file's condition (CL 0.654, Mach 0.80) to the point's (CL
+    0.808, Mach 0.72), computed here with core.vlm directly on the parametric surfaces (1e-9); at the file's own
+    speed the change is zero (to round-off) and the roots are those of `modes` (1e-10)."""
+    from stabcli import equilibrium
+    from stabcli.core import vlm
+
+    ac = load_aircraft(str(ROOT / "aircraft/747.yaml"))
+    f = ac.flight
+    V = np.array([f.speed, 0.9 * f.speed])
+    mach = equilibrium.mach_number(ac, V, f.density, f.altitude)
+    inc = equilibrium.condition_increments(ac, V, f.density, ac.mass, 0.0, mach)
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    lat = vlm.build_lattice(surfaces)
+    CL = ac.mass * ac.gravity / (0.5 * f.density * V**2 * ref.S)
+    at = [vlm.scalar(vlm.analyse(lat, ref, mach=float(M), CL=float(c), cd0=cd0, options=options)).coefficients
+          for M, c in zip(mach, CL, strict=True)]  # fmt: skip
+    for k in ("CL_alpha", "Cm_alpha", "Cm_q", "Cl_beta", "Cn_beta", "Cl_p", "Cn_p", "Cl_r", "Cn_r"):
+        assert abs(inc[k][0]) < 1e-12  # zero but for the round-off of a batched trim
+        assert inc[k][1] == pytest.approx(at[1][k] - at[0][k], rel=1e-9, abs=1e-12), k
+    assert abs(inc["Cl_r"][1]) > 1e-3  # the lift-dependent roll due to yaw rate moves with CL
+    own = roots(ac, {"speed": f.speed})
+    plain = roots(ac)
+    for motion in own:
+        assert np.allclose(own[motion], plain[motion], rtol=1e-10, atol=1e-14), motion

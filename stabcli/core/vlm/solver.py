@@ -215,7 +215,7 @@ def mach_nodes(low: float, high: float, most: int = 24) -> np.ndarray:
     return 0.5 * (low + high) + 0.5 * (high - low) * np.cos(np.pi * (2 * k + 1) / (2 * n))
 
 
-def _lagrange(nodes: np.ndarray, x: np.ndarray) -> np.ndarray:
+def lagrange(nodes: np.ndarray, x: np.ndarray) -> np.ndarray:
     """(len(x), len(nodes)) Lagrange basis of ``nodes`` at ``x`` (exactly 1 at a node)."""
     L = np.ones((x.size, nodes.size))
     for i, xi in enumerate(nodes):
@@ -247,7 +247,7 @@ def at_mach(lat: Lattice, machs, ref, options: Options | None = None, span=None,
     if exact:
         arrays = {k: v[where] for k, v in stacked.items()}
     else:
-        L = _lagrange(nodes, flat)
+        L = lagrange(nodes, flat)
         arrays = {k: np.einsum("pi,i...->p...", L, v) for k, v in stacked.items()}
     arrays = {k: v.reshape(*machs.shape, *v.shape[1:]) for k, v in arrays.items()}
     return sols[0]._replace(mach=machs, **arrays)
