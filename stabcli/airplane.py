@@ -20,7 +20,7 @@ from .core import condition as cond
 from .core import derivatives, linear
 from .core.derivatives import reference_drag, to_coefficients
 from .errors import UsageError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 
 CONDITION = ("speed", "mach", "altitude", "density", "weight", "mass", "gamma_deg")
 HELD = (

@@ -11,7 +11,7 @@ from .airplane import _alpha_x, dimensional_derivatives
 from .core import linear
 from .core import modes as core_modes
 from .errors import AnalysisError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 
 
 class System(NamedTuple):
@@ -230,7 +230,7 @@ def static_stability(ac: Aircraft, x_cg: float | None = None) -> StaticResult:
     """Neutral point, static margin and contributions; x_cg [m] overrides the file's c.g. With derivatives as
     well as a geometry, both margins, the derivatives' being the one the modes go with."""
     from .core import static
-    from .model.aircraft import flight_mach
+    from .model.aircraft_types import flight_mach
 
     derivs = derivative_static(ac, x_cg)
     if ac.geometry is None and (derivs is None or (x_cg is not None and derivs["neutral_point"] is None)):

@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 from . import analysis
 from .errors import AnalysisError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 from .report.static import static_dict, trim_dict
 
 

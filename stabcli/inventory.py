@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 from .airplane import airframe
 from .errors import AnalysisError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 from .sources import COEFFICIENT_KEYS, CONTROL_KEYS, Estimate, estimate, has_lattice
 
 

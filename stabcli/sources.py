@@ -18,7 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import AnalysisError, UsageError
-from .model.aircraft import Aero, Aircraft, Controls
+from .model.aircraft_types import Aero, Aircraft, Controls
 
 BATCH = 64  # lattices solved together in a geometry sweep (memory: a few tens of MB for a few hundred panels)
 # the lattice's keys that the file format's `coefficients` and `controls` sections take
@@ -86,7 +86,7 @@ def lattice_model(ac: Aircraft, geometry=None):
 
 def _condition(ac: Aircraft, S: float) -> tuple[float, float]:
     """(CL that trims the file's condition, Mach number) for the lattice."""
-    from .model.aircraft import flight_mach
+    from .model.aircraft_types import flight_mach
 
     if ac.flight is None or ac.mass is None:
         raise AnalysisError(

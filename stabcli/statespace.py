@@ -14,7 +14,7 @@ import numpy as np
 from .analysis import _alpha_x, dimensional_derivatives, linear_systems
 from .core import linear
 from .errors import AnalysisError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 
 # input -> its stability-axis coefficient derivatives [1/rad]: (force along x as drag, lift, pitching moment)
 # for the elevator; (side force, rolling moment, yawing moment) for the lateral controls. Absent ones are 0.

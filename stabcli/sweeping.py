@@ -11,7 +11,7 @@ import numpy as np
 from . import airplane
 from .analysis import MARGIN_DISAGREEMENT
 from .errors import AnalysisError, UsageError
-from .model.aircraft import Aircraft
+from .model.aircraft_types import Aircraft
 from .sources import BATCH, SWEEP_FIN, SWEEP_GEOMETRY, has_lattice, swept_geometry
 
 # where a swept name's bounds are declared in the file format

@@ -21,7 +21,8 @@ from pathlib import Path
 
 from ..core.vlm import Camber, Control, Section, Surface, airfoil_camber, naca_camber
 from . import yaml_number
-from .avl import AvlError, _floats
+from .avl_mass import _floats
+from .avl_st import AvlError
 
 KEYWORDS = ("SURF", "COMP", "INDE", "YDUP", "SCAL", "TRAN", "ANGL", "NOWA", "NOAL", "NOLO", "CDCL", "SECT",
             "NACA", "AIRF", "AFIL", "CLAF", "CONT", "DESI", "CORE", "BODY", "BFIL", "BSEC", "EOF")  # fmt: skip
@@ -386,7 +387,7 @@ def _camber_points(camber: Camber) -> list[str]:
 def write_mass(*, mass: float, cg, Ixx: float, Iyy: float, Izz: float, Ixz: float, g: float, rho: float) -> str:
     """An AVL .mass file, SI (Lunit = 1 m): one item at the c.g. (AVL geometry axes: x aft, y right, z up) with
     the inertias about it. stabcli's body-axis Ixz (integral of x z dm, x forward, z down) is AVL's Ixz: the half
-    turn about y between the two leaves it unchanged (``importers.avl.parse_mass``)."""
+    turn about y between the two leaves it unchanged (``importers.avl_mass.parse_mass``)."""
     return (
         "# written by stabcli export avl\nLunit = 1.0 m\nMunit = 1.0 kg\nTunit = 1.0 s\n"
         f"g = {_n(g)}\nrho = {_n(rho)}\n#  mass   x   y   z   Ixx   Iyy   Izz   Ixy   Ixz   Iyz\n"

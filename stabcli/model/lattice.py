@@ -1,6 +1,6 @@
 """The `lattice` section and the parametric geometry's lattice extras, checked and converted to SI for core.vlm.
 
-Functions of the loader's converter (``aircraft._Converter``: ``convert``, ``fail``, ``data``, ``doc``), so that
+Functions of the loader's converter (``convert._Converter``: ``convert``, ``fail``, ``data``, ``doc``), so that
 every problem is located and reported with the rest of the file's.
 """
 

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from stabcli import load_aircraft
 from stabcli.analysis import dimensional_derivatives, linear_systems
 from stabcli.core import derivatives, linear
-from stabcli.model.spec import FT, LBF
+from stabcli.model.spec_units import FT, LBF
 
 SLUG_FT2 = LBF * FT  # kg m^2 per slug ft^2 (NIST SP 811: 1.355818)
 
