@@ -57,6 +57,7 @@ class ModesResult(NamedTuple):
     qualities: tuple | None = None  # ModeQualities per mode, when asked for (modes(..., qualities=...))
     classification: tuple | None = None  # (class, category, flight phase or None) the qualities were judged for
     notes: tuple = ()  # where the derivatives come from when not from the file (the lattice), and its switches
+    trim: dict | None = None  # the lattice's trim at the file's condition: CL, CD, alpha_body [rad], deflections
 
 
 def linear_systems(ac: Aircraft, point=None) -> tuple[System, ...]:
@@ -111,8 +112,21 @@ MOTION_ORDER = {"longitudinal": 0, "lateral": 1}
 
 def _lattice_notes(est) -> tuple[str, ...]:
     """What the output says of derivatives that came from the lattice (sources.Estimate)."""
+    import math
+
     what = "AVL 3.52 (OptVL)" if est.method == "avl" else "the vortex lattice"
-    return (f"derivatives from {what} of the file's geometry, trimmed at its condition", *est.notes)
+    pitch = [f"{n} {math.degrees(d):.4g} deg" for n, d in (est.deflections or {}).items() if d]
+    trim = ", ".join([f"alpha {math.degrees(est.alpha):.4g} deg", *pitch, f"CL {est.coefficients['CL']:.4g}"])
+    return (f"derivatives from {what} of the file's geometry, trimmed at its condition ({trim})", *est.notes)
+
+
+def _lattice_trim(est) -> dict:
+    """The lattice's trimmed state at the file's condition (for the modes JSON)."""
+    from .core.vlm import role
+
+    c, d = est.coefficients, dict(est.deflections or {})
+    pitch = next((v for n, v in d.items() if role(n) == "elevator"), None)
+    return {"CL": c["CL"], "CD": c["CD"], "alpha_body": est.alpha, "elevator": pitch, "deflections": d}
 
 
 def modes(
@@ -126,7 +140,8 @@ def modes(
     PA, ...) gives its category (Sec. 1.4) and reaches the rows of a phase; None entries are taken from the
     file's `qualities:`. With ``nondim``, Kroo's reduced mass and inertias as well. ``systems`` replaces the
     analytic linear model (e.g. a numerical linearization)."""
-    notes = _lattice_notes(ac.estimate) if ac.estimate is not None and systems is None else ()
+    est = ac.estimate if systems is None else None
+    notes = _lattice_notes(est) if est is not None else ()
     systems = systems or linear_systems(ac)
     found = [m for s in systems for m in system_modes(s)]
     found.sort(key=lambda m: (MOTION_ORDER.get(m.motion, 2), -abs(m.eigenvalue)))
@@ -139,7 +154,7 @@ def modes(
         f.dynamic_pressure if f else None,
     )
     result = ModesResult(ac.file, ac.name, flight, systems, tuple(found), dimensionless(ac) if nondim else None,
-                         notes=notes)  # fmt: skip
+                         notes=notes, trim=_lattice_trim(est) if est is not None else None)  # fmt: skip
     if qualities is None:
         return result
     cls, category, phase = _classification(ac, *qualities)
@@ -252,137 +267,11 @@ def static_stability(ac: Aircraft, x_cg: float | None = None) -> StaticResult:
     return StaticResult(ac.file, ac.name, ac.units, cfg, s, static.verdict(margin), source, derivs, gap)
 
 
-class TrimResult(NamedTuple):
-    file: str
-    name: str
-    units: str
-    control: str  # 'tail incidence' | 'elevator'
-    cl_source: str  # where the trimmed CL came from
-    trim: object  # core.trim.Trim
-    static: StaticResult
-    cg_for_margin: tuple[float, float] | None  # (static margin, c.g. station [m])
-    cg_range: dict  # forward [m] | None, aft [m], min_static_margin, at_CL
-
-
 def level_flight_cl(ac: Aircraft, S: float) -> float:
     """CL = W cos(gamma0) / (q S) for steady flight (Etkin & Reid 1996, Sec. 4.4)."""
     if ac.mass is None or ac.flight is None:
         raise AnalysisError(f"{ac.file}: the level-flight CL needs `mass` and `flight`; or give --cl")
     return ac.mass * ac.gravity * math.cos(ac.flight.gamma0) / (ac.flight.dynamic_pressure * S)
-
-
-def trim(
-    ac: Aircraft,
-    CL: float | None = None,
-    x_cg: float | None = None,
-    static_margin: float | None = None,
-    min_static_margin: float = 0.05,
-    control: str | None = None,
-) -> TrimResult:
-    """Trim at CL (default level flight) by tail incidence or elevator; allowable c.g. range. The c.g. is the
-    file's, or x_cg [m], or, with ``static_margin``, the station x_np - SM c that gives that margin (the neutral
-    point does not move with the c.g.): the airplane is trimmed there (``cg_for_margin`` says where)."""
-    from .core import trim as core_trim
-
-    _geometry(ac, x_cg)
-    if x_cg is not None and static_margin is not None:
-        raise ValueError("give x_cg or static_margin, not both")
-    st = static_stability(ac, x_cg)
-    target = None
-    if static_margin is not None:
-        target = (static_margin, core_trim.cg_for_margin(st.static.neutral_point, st.config.c, static_margin))
-        st = static_stability(ac, target[1])
-    cfg, s = st.config, st.static
-    elevator = ac.controls.elevator if ac.controls else None
-    if elevator is not None:  # the file's Cm_de is about the file's c.g.; core.trim moves it to cfg's
-        elevator = (*elevator, ac.geometry.x_cg)
-    if control == "elevator" and elevator is None:
-        raise AnalysisError(f"{ac.file}: trim by elevator needs `controls:` with `Cm_de` (and `CL_de`)")
-    if control == "incidence":
-        elevator = None
-    source = "given"
-    if CL is None:
-        CL, source = level_flight_cl(ac, cfg.S), "level flight"
-    q_bar = ac.flight.dynamic_pressure if ac.flight else float("nan")
-    try:
-        t = core_trim.trim(cfg, CL, q_bar, elevator=elevator)
-        at_CL = cfg.cl_max if cfg.cl_max is not None else CL
-        forward = core_trim.forward_cg_limit(cfg, at_CL, elevator=elevator)
-    except core_trim.NoTrim as exc:
-        raise AnalysisError(f"{ac.file}: no trim: {exc}") from None
-    aft = core_trim.cg_for_margin(s.neutral_point, cfg.c, min_static_margin)
-    cg_range = {"forward": forward, "aft": aft, "min_static_margin": min_static_margin, "at_CL": at_CL}
-    return TrimResult(
-        ac.file, ac.name, ac.units, "elevator" if elevator else "tail incidence", source, t, st, target, cg_range
-    )
-
-
-class LatticeTrimResult(NamedTuple):
-    """A lattice airplane's trimmed state (``airplane.point``, trimmed by the lattice), SI and radians."""
-
-    file: str
-    name: str
-    units: str
-    cl_source: str  # where the trimmed CL came from
-    speed: float  # [m/s] (the file's, or the one that flies the given CL)
-    CL: float
-    CD: float
-    alpha_body: float  # [rad], of the lattice's x-axis
-    control: str | None  # the pitch control that trims (by its role), None when the lattice has none
-    deflection: float | None  # [rad] of that control
-    thrust: float  # [N]: the drag and the weight along the path
-    attitude: float  # pitch attitude theta = alpha + gamma [rad]
-    cg: float  # station [m]
-    static_margin: float  # [c]
-    neutral_point: float  # station [m]
-    cg_for_margin: tuple[float, float] | None  # (static margin, c.g. station [m]) asked for
-
-
-def lattice_trim(ac: Aircraft, CL: float | None = None, x_cg: float | None = None,
-                 static_margin: float | None = None) -> LatticeTrimResult:  # fmt: skip
-    """The airplane of a `lattice` section trimmed by its lattice (alpha and the pitch control for lift =
-    W cos(gamma) and Cm = 0 about the c.g.; ``equilibrium``): at the file's condition, at the c.g. station x_cg
-    [m], at the station that gives ``static_margin`` [c], or at the speed that flies ``CL``."""
-    from . import airplane
-
-    if ac.estimate is None:
-        raise AnalysisError(f"{ac.file}: the lattice trim needs `mass` (with the inertias) and `flight`")
-    if x_cg is not None and static_margin is not None:
-        raise ValueError("give x_cg or static_margin, not both")
-    f, r, W = ac.flight, ac.reference, ac.mass * ac.gravity
-    target = None
-    if static_margin is not None:
-        x_np = derivative_static(ac)["neutral_point"]
-        target = (static_margin, x_np - static_margin * r.chord)
-        x_cg = target[1]
-    values = {"speed": f.speed}
-    source = "level flight"
-    if CL is not None:
-        if CL <= 0:
-            raise AnalysisError(f"{ac.file}: no trim at CL {CL:g}: level flight needs a positive lift")
-        values["speed"] = math.sqrt(2 * W * math.cos(f.gamma0) / (f.density * r.area * CL))
-        source = "given; flown at the speed that gives it"
-    own = airplane.cg_station(ac)
-    if x_cg is not None:
-        values["cg"] = x_cg - own
-    p = airplane.point(ac, values)
-    t = {k: float(np.ravel(v)[0]) for k, v in p.trim.items()}
-    V = values["speed"]
-    thrust = t["CD"] * 0.5 * f.density * V**2 * r.area + W * math.sin(f.gamma0)
-    station = own if x_cg is None else x_cg
-    sm = float(np.ravel(p.static_margin)[0])
-    pitch = next(iter(_pitch_controls(ac)), None)
-    return LatticeTrimResult(ac.file, ac.name, ac.units, source, V, t["CL"], t["CD"], t["alpha_body"], pitch,
-                             t.get("elevator"), thrust, t["alpha_body"] + f.gamma0, station, sm,
-                             station + sm * r.chord, target)  # fmt: skip
-
-
-def _pitch_controls(ac: Aircraft) -> list[str]:
-    """The lattice's controls that trim in pitch (by role: ``core.vlm.role``)."""
-    from .core.vlm import role
-    from .core.vlm.geometry import control_names
-
-    return [n for n in control_names(ac.lattice.surfaces) if role(n) == "elevator"][:1]
 
 
 class ScaleResult(NamedTuple):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from . import analysis
+from . import analysis, trimming
 from .errors import AnalysisError
 from .model.aircraft_types import Aircraft
 from .report.static import static_dict, trim_dict
@@ -58,7 +58,7 @@ def check(ac: Aircraft, strict: bool = False) -> list[Row]:
     def modes(a):
         return analysis.modes(a, (None, None) if levels else None)
 
-    for section, run in (("modes", modes), ("static", analysis.static_stability), ("trim", analysis.trim)):
+    for section, run in (("modes", modes), ("static", analysis.static_stability), ("trim", trimming.trim)):
         if section in sections:
             try:
                 results[section] = run(ac)

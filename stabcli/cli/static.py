@@ -133,7 +133,7 @@ def trim(
     A file with a `lattice` section is trimmed by its lattice: alpha, the pitch control, drag, thrust, attitude.
 
     Exits 3 when the airplane cannot be trimmed within its limits."""
-    from .. import analysis
+    from .. import trimming
     from ..report.static import lattice_trim_dict, lattice_trim_sections, trim_dict, trim_sections
 
     if cg is not None and static_margin is not None:
@@ -146,10 +146,10 @@ def trim(
             if how == "incidence":
                 raise typer.BadParameter(f"{ac.file}: a lattice is trimmed by its pitch control, not a tail "
                                          "incidence", param_hint="--control")  # fmt: skip
-            r = _analyse(analysis.lattice_trim, ac, cl, _length(ac, cg), static_margin)
+            r = _analyse(trimming.lattice_trim, ac, cl, _length(ac, cg), static_margin)
             results.append((r, lattice_trim_sections, lattice_trim_dict))
         else:
-            r = _analyse(analysis.trim, ac, cl, _length(ac, cg), static_margin, min_static_margin, how)
+            r = _analyse(trimming.trim, ac, cl, _length(ac, cg), static_margin, min_static_margin, how)
             results.append((r, trim_sections, trim_dict))
     _emit(
         format,

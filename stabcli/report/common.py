@@ -231,6 +231,7 @@ JSON_UNITS = {
     "margin_disagreement": "",
     # trim
     "control": "", "CL": "", "alpha": "rad", "alpha_body": "rad", "tail_incidence": "rad", "elevator": "rad",
+    "thrust": "N", "attitude": "rad",
     "CL_wing": "", "CL_tail": "", "lift_wing": "N", "lift_tail": "N", "Cm": "", "forward": "m", "aft": "m",
     "min_static_margin": "", "at_CL": "", "cg_for_static_margin": "",
     # scale (the `factors` are ratios)

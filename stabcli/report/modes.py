@@ -92,6 +92,8 @@ def result_dict(r: ModesResult, shapes: bool = False, reference: str | None = No
     extra = {"dimensionless": r.dimensionless._asdict()} if nondim and r.dimensionless else {}
     if r.notes:
         extra["notes"] = list(r.notes)
+    if r.trim:
+        extra["trim"] = r.trim
     if r.classification:
         cls, category, phase = r.classification
         extra["qualities"] = {"class": cls.upper(), "category": category.upper(), "standard": "MIL-F-8785C",
@@ -171,6 +173,9 @@ def csv_mode_cells(m: dict) -> list[str]:
 DIMENSIONLESS_COLUMNS = ("mu", "i_xx", "i_yy", "i_zz", "time_scale [s]")
 
 
+TRIM_COLUMNS = ("trim_CL", "trim_CD", "trim_alpha_body [rad]", "trim_elevator [rad]")
+
+
 def modes_csv(results: list[ModesResult], shapes=False, reference=None, nondim=False, extra=None) -> str:
     """One row per mode; with flying qualities a `level` and a `criteria` column (name=value:level; ...), with
     ``shapes`` the reference state and each state's magnitude and phase, with ``nondim`` Kroo's mu and i's;
@@ -184,11 +189,16 @@ def modes_csv(results: list[ModesResult], shapes=False, reference=None, nondim=F
     for s in states:
         head += [f"shape_{s}_magnitude [{state_unit(s)} per reference unit]", f"shape_{s}_phase [rad]"]
     head += list(DIMENSIONLESS_COLUMNS) if nondim else []
+    trimmed = any(r.trim for r in results)  # a lattice's trim at the file's condition
+    head += list(TRIM_COLUMNS) if trimmed else []
     head += list(extra[0]) if extra else []
     lines = [",".join(_csv_quote(head))]
     for k, r in enumerate(results):
         d = r.dimensionless._asdict() if nondim and r.dimensionless else {}
         tail = [csv_cell(d.get(c.split()[0])) for c in DIMENSIONLESS_COLUMNS] if nondim else []
+        if trimmed:
+            t = r.trim or {}
+            tail += [csv_cell(t.get(x)) for x in ("CL", "CD", "alpha_body", "elevator")]
         tail += [csv_cell(x) for x in extra[1][k]] if extra else []
         for m, q in zip(r.modes, r.qualities or [None] * len(r.modes), strict=True):
             cells = csv_mode_cells(mode_dict(m))

@@ -186,7 +186,7 @@ def trim_dict(r) -> dict:
 
 
 def lattice_trim_sections(r) -> list:
-    """`trim` of a lattice airplane (analysis.LatticeTrimResult)."""
+    """`trim` of a lattice airplane (trimming.LatticeTrimResult)."""
     from ..model.spec import FORCE, SPEED
 
     deg, u = math.degrees, r.units

@@ -301,7 +301,7 @@ def test_the_forward_cg_limit_is_where_trim_needs_the_full_elevator(tmp_path, mo
     CL takes the elevator to its nose-up stop, with Cm_de moved to that c.g. (Cm_de' = Cm_de + CL_de dx/c). So
     a trim there must need exactly the stop (rel 1e-9); and holding Cm_de at the file's c.g. instead puts the
     limit elsewhere (measured 0.080 m, 5.8 % of the chord, further aft), so the transfer is what this sees."""
-    from stabcli import analysis
+    from stabcli import trimming
     from stabcli.core import trim as core_trim
 
     text = Path("tests/data/anderson-ex7.yaml").read_text(encoding="utf-8")
@@ -314,5 +314,5 @@ def test_the_forward_cg_limit_is_where_trim_needs_the_full_elevator(tmp_path, mo
                         "json").stdout)  # fmt: skip
     assert at["elevator"] == pytest.approx(math.radians(-15), rel=1e-9)
     monkeypatch.setattr(core_trim, "elevator_at", lambda e, x_cg, c: e[:3])  # Cm_de held at the file's c.g.
-    held = analysis.trim(load_aircraft(str(f))).cg_range["forward"]
+    held = trimming.trim(load_aircraft(str(f))).cg_range["forward"]
     assert held - forward > 0.04 * 1.37840488

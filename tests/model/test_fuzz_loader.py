@@ -13,9 +13,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from stabcli import load_aircraft, modes
-from stabcli.analysis import static_stability, trim
+from stabcli.analysis import static_stability
 from stabcli.checking import check
 from stabcli.errors import AnalysisError, InputError
+from stabcli.trimming import trim
 
 FILES = [*repo_files("aircraft/*.yaml"), "tests/data/jsbsim-b747-linear.yaml"]
 JUNK = st.sampled_from(

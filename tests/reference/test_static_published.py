@@ -9,7 +9,8 @@ import pytest
 from conftest import run
 
 from stabcli import load_aircraft
-from stabcli.analysis import static_stability, trim
+from stabcli.analysis import static_stability
+from stabcli.trimming import trim
 
 ANDERSON = "tests/data/anderson-ex7.yaml"
 
