@@ -9,16 +9,13 @@ Python use (notebooks)::
 """
 
 __version__ = "0.1.0"
-__all__ = ["__version__", "load_aircraft", "modes"]
+__all__ = ["__version__", "load_aircraft", "modes", "static_stability", "trim"]
+_WHERE = {"modes": "analysis", "static_stability": "analysis", "load_aircraft": "model.aircraft", "trim": "trimming"}
 
 
 def __getattr__(name):  # imported on first use, so `stabcli --help` and `stabcli.core` stay light
-    if name == "modes":
-        from .analysis import modes
+    if name not in _WHERE:
+        raise AttributeError(name)
+    import importlib
 
-        return modes
-    if name == "load_aircraft":
-        from .model.aircraft import load_aircraft
-
-        return load_aircraft
-    raise AttributeError(name)
+    return getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
