@@ -10,7 +10,12 @@ Python use (notebooks)::
 
 __version__ = "0.1.0"
 __all__ = ["__version__", "load_aircraft", "modes", "static_stability", "trim"]
-_WHERE = {"modes": "analysis", "static_stability": "analysis", "load_aircraft": "model.aircraft", "trim": "trimming"}
+_WHERE = {
+    "modes": "analysis",
+    "static_stability": "analysis",
+    "load_aircraft": "model.aircraft",
+    "trim": "trimming",
+}
 
 
 def __getattr__(name):  # imported on first use, so `stabcli --help` and `stabcli.core` stay light

@@ -311,3 +311,35 @@ def test_a_derivative_file_with_a_geometry_moves_its_derivatives_with_the_lattic
     plain = roots(ac)
     for motion in own:
         assert np.allclose(own[motion], plain[motion], rtol=1e-10, atol=1e-14), motion
+
+
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(speed=st.floats(120.0, 240.0), weight=st.floats(2000.0, 3500.0), gamma=st.floats(-3.0, 3.0))
+def test_a_derivative_file_swept_is_the_file_written_at_its_trim(tmp_path, speed, weight, gamma):
+    """Property (issue 15) for a coefficient file (the Navion of NASA CR-96008): the sweep point at any speed,
+    weight and flight-path angle equals `modes` of the file with those values and the point's trim written in
+    (CL, CD, alpha_deg, and the inertias as body-axis values, since the file's stability axes turn with alpha),
+    within 1e-6: the re-trim is the file's own linear model flown there, nothing else."""
+    ft, lbf = 0.3048, 4.4482216152605
+    path = ROOT / "aircraft/navion-coefficients.yaml"
+    ac = load_aircraft(str(path))
+    values = {"speed": speed * ft, "weight": weight * lbf, "gamma_deg": math.radians(gamma)}
+    trim = airplane.point(ac, values).trim
+    doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    alpha0 = math.radians(doc["flight"]["alpha_deg"])
+    i = doc["mass"]["inertia"]
+    J = np.array([[i["Ixx"], 0, -i["Ixz"]], [0, i["Iyy"], 0], [-i["Ixz"], 0, i["Izz"]]])
+    c, s = math.cos(alpha0), math.sin(alpha0)
+    C = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])  # body -> stability axes of the file's trim
+    Jb = C.T @ J @ C
+    doc["mass"]["inertia"] = {"axes": "body", "Ixx": float(Jb[0, 0]), "Iyy": float(Jb[1, 1]),
+                              "Izz": float(Jb[2, 2]), "Ixz": float(-Jb[0, 2])}  # fmt: skip
+    doc["mass"]["weight"] = weight
+    doc["flight"].update(speed=speed, alpha_deg=math.degrees(float(trim["alpha_body"])), gamma_deg=gamma)
+    doc["aero"]["coefficients"].update(CL=float(trim["CL"]), CD=float(trim["CD"]))
+    del doc["expect"]
+    out = tmp_path / "navion-there.yaml"
+    out.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+    a, b = roots(ac, values), roots(load_aircraft(str(out)))
+    for motion in a:
+        assert np.allclose(a[motion], b[motion], rtol=1e-6, atol=1e-9), motion
