@@ -160,7 +160,7 @@ def _trimmed(ac, model: _Model, CL, mach, cg_aft):
             x = cg_aft[s]
             sol = solver.moved(sol, np.stack([ref.point[0] + x, np.full(x.shape, ref.point[1]),
                                               np.full(x.shape, ref.point[2])], -1))  # fmt: skip
-        parts.append(_analysed(model, sol, CL[s]))
+        parts.append(_analysed(model, sol, CL[s], _start(ac, CL[s])))
     return _assembled(ac, model, parts, cg_aft)
 
 
@@ -182,11 +182,28 @@ def _check(ac, alpha, residual, CL):
         raise AnalysisError(f"{ac.file}: no trim at CL {CL[i]:.4g}: {why}")
 
 
-def _analysed(model: _Model, sol, CL):
+def _analysed(model: _Model, sol, CL, start=None):
     from .core import vlm
 
     return vlm.analyse(model.lattice, model.ref, mach=sol.mach, CL=CL, cd0=model.cd0, options=model.options,
-                       solution=sol)  # fmt: skip
+                       solution=sol, start=start)  # fmt: skip
+
+
+def _start(ac, CL):
+    """A first guess of (alpha, pitch control) [rad] for the trim's Newton iteration: the file's lattice trim
+    moved along its own linear model (two or three iterations fewer; the trim itself is unchanged)."""
+    est = ac.estimate
+    if est is None or not est.deflections:
+        return None
+    from .core.vlm import role
+
+    c, e = est.coefficients, est.controls
+    pitch = next((d for n, d in est.deflections.items() if role(n) == "elevator"), 0.0)
+    det = c["CL_alpha"] * e.get("Cm_de", 0.0) - e.get("CL_de", 0.0) * c["Cm_alpha"]
+    if not det:
+        return None
+    dCL = CL - c["CL"]
+    return est.alpha + dCL * e["Cm_de"] / det, pitch - c["Cm_alpha"] * dCL / det
 
 
 def _assembled(ac, model: _Model, parts, cg_aft) -> tuple:

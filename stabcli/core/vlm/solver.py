@@ -132,9 +132,9 @@ class Solution(NamedTuple):
     mach: object  # Mach number (an array where the batch holds conditions at several Mach numbers)
     ref: np.ndarray  # (..., 3) moment and rotation reference point, geometry axes [m]
     G_u: np.ndarray  # (..., N, 6) circulation per unit freestream (3) and rotation (3) component
-    G_du: np.ndarray  # (..., N, 6, K) ... per unit control variable
+    G_du: np.ndarray  # (..., K, N, 6) ... per unit control variable (control-major: each a contiguous block)
     WG_u: np.ndarray  # (..., N, 3, 6) velocity (x, y, z) at the bound-leg midpoints per unit state: W G_u
-    WG_du: np.ndarray  # (..., N, 3, 6, K) ... W G_du
+    WG_du: np.ndarray  # (..., K, N, 3, 6) ... W G_du
     options: Options
 
 
@@ -171,8 +171,8 @@ def solve(lat: Lattice, mach: float, ref, options: Options | None = None) -> Sol
     W = np.concatenate(horseshoe_velocity(lat.rv, lat.rv1, lat.rv2, rc, beta, bound=bound), -2)  # (..., 3N, N)
     WG = (W @ G).reshape(*G.shape[:-2], 3, n, 6 * (1 + K)).swapaxes(-3, -2)  # (..., N, 3, 6 (1 + K))
     del W
-    G_du = G[..., 6:].reshape(*G.shape[:-1], 6, K)
-    WG_du = WG[..., 6:].reshape(*WG.shape[:-1], 6, K)
+    G_du = np.ascontiguousarray(np.moveaxis(G[..., 6:].reshape(*G.shape[:-1], 6, K), -1, -3))
+    WG_du = np.ascontiguousarray(np.moveaxis(WG[..., 6:].reshape(*WG.shape[:-1], 6, K), -1, -4))
     return Solution(lat, mach, ref, G[..., :6], G_du, WG[..., :6], WG_du, options)
 
 
@@ -194,8 +194,8 @@ def moved(sol: Solution, point) -> Solution:
         return np.moveaxis(np.concatenate([np.broadcast_to(free, rot.shape), rot], -1), -1, axis)
 
     return sol._replace(ref=np.broadcast_to(point, np.broadcast_shapes(point.shape, sol.ref.shape)),
-                        G_u=turn(sol.G_u, -1, 2), G_du=turn(sol.G_du, -2, 3),
-                        WG_u=turn(sol.WG_u, -1, 3), WG_du=turn(sol.WG_du, -2, 4))  # fmt: skip
+                        G_u=turn(sol.G_u, -1, 2), G_du=turn(sol.G_du, -1, 3),
+                        WG_u=turn(sol.WG_u, -1, 3), WG_du=turn(sol.WG_du, -1, 4))  # fmt: skip
 
 
 MACH_TOLERANCE = 1e-12  # relative error aimed at when a solution is interpolated between Mach numbers
@@ -261,27 +261,40 @@ def _state_fields(sol: Solution, points):
     return np.concatenate([eye, cross(r[..., :, None, :], np.eye(3))], axis=-2).swapaxes(-1, -2)
 
 
-def loads(sol: Solution, u, delta):
+def loads(sol: Solution, u, delta, T=None):
     """Force and moment (per unit dynamic pressure x 2: AVL's normalisation, F = 2 Gamma V x l summed) in
     geometry axes, about ``sol.ref``, and their derivatives with respect to the state.
 
     u : (..., 6) freestream (unit vector, geometry axes: the air's velocity relative to the airplane) and
-        rotation omega/V [1/m] (geometry axes); delta : (..., K) control variables [rad].
-    Returns F, M (..., 3) and dF, dM (..., 3, 6 + K), and the circulations (..., N)."""
+        rotation omega/V [1/m] (geometry axes); delta : (..., K) control variables [rad]; T : (..., 6 + K, m)
+        the directions of (u, delta) to differentiate along (default: each of the 6 + K; fewer cost less).
+    Returns F, M (..., 3) and dF, dM (..., 3, m), and the circulations (..., N)."""
     lat = sol.lattice
     u = np.asarray(u, float)
     delta = np.asarray(delta, float)
-    K = lat.dnormal.shape[-1]
-    # contractions over the state and control axes as batched matrix products (BLAS, not einsum's loops)
-    col_d, col_u = delta[..., None, :, None], u[..., None, :, None]
-    Gu = sol.G_u + (sol.G_du @ col_d)[..., 0]  # (..., N, 6)
+    # contractions over the state and control axes as matrix products on reshaped (control-major) arrays
+    N, K = sol.G_u.shape[-2], sol.G_du.shape[-3]
+    lead = sol.G_du.shape[:-3]
+    row_d = delta[..., None, :]  # (..., 1, K) @ a control-major (..., K, X) block sums the controls
+    Gd = row_d @ sol.G_du.reshape(*lead, K, N * 6)
+    Gu = sol.G_u + Gd.reshape(*Gd.shape[:-2], N, 6)  # (..., N, 6)
     gam = (Gu @ u[..., :, None])[..., 0]
-    dgam = np.concatenate([Gu, (sol.G_du.swapaxes(-1, -2) @ col_u)[..., 0]], axis=-1)  # (..., N, 6+K)
+    Gk = sol.G_du.reshape(*lead, K * N, 6) @ u[..., :, None]  # (..., K N, 1): each control's circulation
+    dgam = np.concatenate([Gu, Gk.reshape(*Gk.shape[:-2], K, N).swapaxes(-1, -2)], axis=-1)  # (..., N, 6 + K)
     E = _state_fields(sol, lat.rv)  # (..., N, 3, 6)
     # the induced velocity W Gamma and its derivatives, from the products W G kept by ``solve``
-    WGu = sol.WG_u + (sol.WG_du @ col_d[..., None, :, :])[..., 0]  # (..., N, 3, 6)
-    v = ((E + WGu) @ col_u)[..., 0]
-    dv = np.concatenate([E + WGu, (sol.WG_du.swapaxes(-1, -2) @ col_u[..., None, :, :])[..., 0]], axis=-1)
+    WGd = row_d @ sol.WG_du.reshape(*lead, K, N * 18)
+    EW = E + sol.WG_u + WGd.reshape(*WGd.shape[:-2], N, 3, 6)  # (..., N, 3, 6)
+    v = EW.reshape(*EW.shape[:-3], 3 * N, 6) @ u[..., :, None]
+    v = v.reshape(*v.shape[:-2], N, 3)
+    WGk = sol.WG_du.reshape(*lead, K * N * 3, 6) @ u[..., :, None]
+    WGk = np.moveaxis(WGk.reshape(*WGk.shape[:-2], K, N, 3), -3, -1)  # (..., N, 3, K)
+    dv = np.concatenate([EW, WGk], axis=-1)  # (..., N, 3, 6 + K)
+    if T is not None:  # along the given directions only
+        T = np.asarray(T, float)
+        dgam = dgam @ T
+        dv = dv.reshape(*dv.shape[:-3], 3 * N, 6 + K) @ T
+        dv = dv.reshape(*dv.shape[:-2], N, 3, T.shape[-1])
     g = lat.rv2 - lat.rv1
     f = 2 * gam[..., None] * cross(v, g)  # (..., N, 3)
     df = 2 * dgam[..., None, :] * cross(v, g)[..., None] + 2 * gam[..., None, None] * cross(dv, g[..., None], -2)
@@ -290,14 +303,14 @@ def loads(sol: Solution, u, delta):
     M = cross(arm, f).sum(-2)
     dM = cross(arm[..., None], df, -2).sum(-3)
     if sol.options.trailing_leg_forces:
-        Ft, dFt, Mt, dMt = _trailing_leg_loads(sol, u, gam, dgam, K)
+        Ft, dFt, Mt, dMt = _trailing_leg_loads(sol, u, gam, dgam, T)
         F, dF, M, dM = F + Ft, dF + dFt, M + Mt, dM + dMt
     return F, M, dF, dM, gam
 
 
-def _trailing_leg_loads(sol: Solution, u, gam, dgam, K):
+def _trailing_leg_loads(sol: Solution, u, gam, dgam, T=None):
     """Forces on the chordwise parts of the trailing legs with freestream + rotation only (AVL 3.40's
-    default, ``aero.f`` SFFORC with LTRFORCE)."""
+    default, ``aero.f`` SFFORC with LTRFORCE); ``dgam`` along the directions T of ``loads`` (None: all)."""
     lat = sol.lattice
     s = lat.strip
     xte1 = np.take_along_axis(lat.strip_le1[..., 0] + lat.strip_chord1, s, -1)
@@ -313,7 +326,11 @@ def _trailing_leg_loads(sol: Solution, u, gam, dgam, K):
         v = np.einsum("...nck,...k->...nc", E, u)
         f = 2 * gam[..., None] * cross(v, g)
         df = 2 * dgam[..., None, :] * cross(v, g)[..., None]
-        df[..., :6] += 2 * gam[..., None, None] * cross(E, g[..., None], -2)
+        dE = 2 * gam[..., None, None] * cross(E, g[..., None], -2)  # (..., N, 3, 6): along the 6 of u
+        if T is None:
+            df[..., :6] += dE
+        else:
+            df += dE @ np.asarray(T, float)[..., None, :6, :]
         arm = p - sol.ref[..., None, :]
         F, dF = F + f.sum(-2), dF + df.sum(-3)
         M = M + cross(arm, f).sum(-2)

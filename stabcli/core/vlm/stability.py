@@ -68,17 +68,19 @@ def _flip(x):
     return x * np.array([-1.0, 1.0, -1.0])[:, None]
 
 
-def coefficients(sol: Solution, ref: Reference, alpha, delta):
+def coefficients(sol: Solution, ref: Reference, alpha, delta, trim: int | bool | None = False):
     """Stability-axis (CL, CD, CY, Cl, Cm, Cn) (..., 6) at (alpha, beta = 0, no rotation, delta) and their
     Jacobian (..., 6, 5 + K) with respect to (alpha, beta, p', q', r', controls). CD is the near-field
-    (Kutta-Joukowski) induced drag only. Also returns the circulations."""
+    (Kutta-Joukowski) induced drag only. Also returns the circulations. ``trim`` (a control's index, or None):
+    only the Jacobian's alpha column and that control's (..., 6, 2) (or alpha's alone, (..., 6, 1)), which is
+    all a trim iteration needs and a fraction of the work."""
     alpha = np.asarray(alpha, float)
     ca, sa = np.cos(alpha), np.sin(alpha)
     z = np.zeros_like(alpha)
     u = np.stack([ca, z, sa, z, z, z], -1)
-    F, M, dF, dM, gam = loads(sol, u, delta)
     b, c, S = ref.b, ref.c, ref.S
     o = np.ones_like(alpha)
+    K = np.shape(delta)[-1]
     # du/d(alpha, beta, p', q', r') (..., 6, 5): AVL's VINF_A, VINF_B, WROT_RX, WROT_RY, WROT_RZ
     dudx = np.zeros((*alpha.shape, 6, 5))
     dudx[..., 0, 0], dudx[..., 2, 0] = -sa, ca
@@ -86,25 +88,32 @@ def coefficients(sol: Solution, ref: Reference, alpha, delta):
     dudx[..., 3, 2], dudx[..., 5, 2] = -ca * 2 / b, -sa * 2 / b
     dudx[..., 4, 3] = o * 2 / c
     dudx[..., 3, 4], dudx[..., 5, 4] = sa * 2 / b, -ca * 2 / b
-    K = dF.shape[-1] - 6
+    # the state's directions: (u, controls) per (alpha, beta, p', q', r', controls), or the trim's few
+    columns = list(range(5 + K)) if trim is False else [0] + ([] if trim is None else [5 + trim])
+    T = np.zeros((*alpha.shape, 6 + K, len(columns)))
+    for j, col in enumerate(columns):
+        if col < 5:
+            T[..., :6, j] = dudx[..., :, col]
+        else:
+            T[..., 6 + col - 5, j] = 1.0
+    F, M, dF, dM, gam = loads(sol, u, delta, T)
     out, jac = [], []
     for vec, dvec in ((F, dF), (M, dM)):
         body = _flip(vec[..., None])[..., 0]
-        dbody = _flip(np.concatenate([dvec[..., :6] @ dudx, dvec[..., 6:]], -1))
+        dbody = _flip(dvec)
         R = np.zeros((*alpha.shape, 3, 3))
         R[..., 0, 0], R[..., 0, 2], R[..., 1, 1], R[..., 2, 0], R[..., 2, 2] = ca, sa, o, -sa, ca
         dR = np.zeros_like(R)
         dR[..., 0, 0], dR[..., 0, 2], dR[..., 2, 0], dR[..., 2, 2] = -sa, ca, -ca, -sa
         stab = np.einsum("...ij,...j->...i", R, body)
         dstab = R @ dbody
-        dstab[..., 0] += np.einsum("...ij,...j->...i", dR, body)
+        dstab[..., 0] += np.einsum("...ij,...j->...i", dR, body)  # column 0 is alpha: the axes turn with it
         out.append(stab)
         jac.append(dstab)
     (Fs, Ms), (dFs, dMs) = out, jac
     scale = np.array([-1 / S, -1 / S, 1 / S, 1 / (S * b), 1 / (S * c), 1 / (S * b)])
     vals = np.concatenate([Fs[..., [2, 0, 1]], Ms], -1) * scale
     jacs = np.concatenate([dFs[..., [2, 0, 1], :], dMs], -2) * scale[:, None]
-    assert jacs.shape[-1] == 5 + K
     return vals, jacs, gam
 
 
@@ -120,6 +129,7 @@ def analyse(
     cd0: float = 0.0,
     options: Options | None = None,
     solution: Solution | None = None,
+    start: tuple | None = None,
 ) -> Analysis:
     """Trim as AVL does and evaluate every derivative there.
 
@@ -127,7 +137,8 @@ def analyse(
     a control of the role ``trim_control`` (by name, ``role``), that control for Cm = 0 (Newton on the exact
     Jacobian; the forces are quadratic in the state). With ``alpha`` [rad] instead, the state is taken as given.
     ``deflections`` [rad] other controls' settings. ``cd0`` profile drag added to CD (AVL's CDp). Mach for
-    Prandtl-Glauert. Works on a stack of lattices too (then alpha, CL, CD ... are arrays)."""
+    Prandtl-Glauert. Works on a stack of lattices too (then alpha, CL, CD ... are arrays). ``start``: (alpha
+    [rad], pitch control [rad]) to start the trim's Newton iteration from (default 0, 0)."""
     options = options or Options()
     sol = solution if solution is not None else solve(lat, mach, ref.point, options)
     names = list(lat.controls)
@@ -140,13 +151,16 @@ def analyse(
     for name, value in (deflections or {}).items():
         delta[..., names.index(name)] = value
     pitch = next((k for k, n in enumerate(names) if role(n) == trim_control), None) if trim_control else None
-    a = np.broadcast_to(0.0 if alpha is None else np.asarray(alpha, float), batch).copy()
+    guess = (0.0, 0.0) if start is None or alpha is not None else start
+    a = np.broadcast_to(guess[0] if alpha is None else np.asarray(alpha, float), batch).copy()
+    if pitch is not None and alpha is None and start is not None:
+        delta[..., pitch] = guess[1]
     residual = np.zeros((*batch, 2))
     if alpha is None:
         if CL is None:
             raise ValueError("give CL (to trim) or alpha")
         for _ in range(30):
-            vals, jac, _ = coefficients(sol, ref, a, delta)
+            vals, jac, _ = coefficients(sol, ref, a, delta, trim=pitch)
             res = np.stack([vals[..., 0] - CL, vals[..., 4]], -1)
             if pitch is None:
                 step = res[..., :1] / jac[..., 0, 0:1]
@@ -154,7 +168,7 @@ def analyse(
                 res[..., 1] = 0.0
                 small = np.abs(step).max() < 1e-12
             else:
-                J = np.stack([jac[..., [0, 4], 0], jac[..., [0, 4], 5 + pitch]], -1)
+                J = jac[..., [0, 4], :]
                 step = np.linalg.solve(J, res[..., None])[..., 0]
                 a = a - step[..., 0]
                 delta[..., pitch] -= step[..., 1]
