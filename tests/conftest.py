@@ -45,3 +45,15 @@ def b747():
     ac = load_aircraft(str(ROOT / "aircraft/747.yaml"))
     d, (Ixx, Iyy, Izz, Ixz, m) = dimensional_derivatives(ac)
     return d, Ixx, Iyy, Izz, Ixz, m, ac.flight.speed, ac.gravity
+
+
+@pytest.fixture(scope="session")
+def avl():
+    """AVL 3.52 through OptVL (the dev extra): ``stabcli.importers.optvl_run``, or the test is skipped."""
+    from stabcli.importers import optvl_run
+
+    try:
+        optvl_run.load_optvl()
+    except optvl_run.AvlUnavailable as exc:
+        pytest.skip(str(exc))
+    return optvl_run

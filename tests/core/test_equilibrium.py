@@ -167,17 +167,6 @@ def test_a_lattice_airplane_turns_its_inertias_by_the_trimmed_alpha():
     assert (Ixx, Iyy, Izz, Ixz) == pytest.approx((Js[0, 0], Js[1, 1], Js[2, 2], -Js[0, 2]), rel=1e-12)
 
 
-@pytest.fixture(scope="module")
-def avl():
-    from stabcli.importers import optvl_run
-
-    try:
-        optvl_run.load_optvl()
-    except optvl_run.AvlUnavailable as exc:
-        pytest.skip(str(exc))
-    return optvl_run
-
-
 @pytest.mark.parametrize("speed", [8.0, 15.0])
 def test_a_lattice_speed_sweep_matches_avl_rerun_at_each_speed(avl, speed):
     """AVL (OptVL) re-run on the trainer's surfaces at the sweep point's CL and Mach: the sweep point's trimmed

@@ -39,15 +39,6 @@ MAIN = ("CL_alpha", "Cm_alpha", "CL_q", "Cm_q", "CY_beta", "Cl_beta", "Cn_beta",
         "Cl_r", "Cn_r", "CL_de", "Cm_de", "Cl_da", "Cn_da", "CY_dr", "Cl_dr", "Cn_dr")  # fmt: skip
 
 
-@pytest.fixture(scope="module")
-def avl():
-    try:
-        optvl_run.load_optvl()
-    except optvl_run.AvlUnavailable as exc:
-        pytest.skip(str(exc))
-    return optvl_run
-
-
 def read(path: Path, refine: float = 1.0):
     d = parse_avl(path.read_text(encoding="utf-8"), path.name, str(path.parent))
     surfaces = d["surfaces"]
