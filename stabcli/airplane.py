@@ -2,11 +2,17 @@
 values (a sweep point, a c.g. station) into the derivatives, inertias and reference motion of the linear model.
 
 At the file's own condition with nothing changed, ``point`` gives exactly the file's derivatives in the file's
-axes (``dimensional_derivatives``). A change of flight condition (speed, Mach, altitude, density,
-weight, mass, flight-path angle) re-trims the airplane there (``core.condition``): a coefficient file directly,
-a dimensional or concise file after conversion to stability-axis coefficients at its own condition (which needs
-`reference:` and, for concise derivatives, the inertias). A c.g. move transfers every derivative to the new
-moment reference, lateral as well as longitudinal (``core.condition.transfer``).
+axes (``dimensional_derivatives``). Elsewhere the airplane is trimmed where it flies and linearised there:
+
+* a lattice airplane (derivatives from its lattice) by its lattice, at each condition and c.g.
+  (``equilibrium.lattice_states``);
+* a derivative file by its linear aerodynamic model (``core.condition``): a change of flight condition (speed,
+  Mach, altitude, density, weight, mass, flight-path angle) re-trims alpha (and the elevator, with Cm_de), a
+  coefficient file directly, a dimensional or concise file after conversion to stability-axis coefficients at its
+  own condition (which needs `reference:` and, for concise derivatives, the inertias); with a geometry, its
+  lattice's change from the file's condition to the point's is added to the derivatives;
+* a c.g. move transfers every derivative to the new moment reference, lateral as well as longitudinal, and
+  re-trims the moment there (``core.condition.trimmed_transfer``).
 """
 
 from __future__ import annotations
@@ -236,13 +242,22 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     return Point(d, m, (Ixx, Iyy, Izz, Ixz), V, rho, gamma, alpha_x, ac.gravity, None, sm)
 
 
+def mach_at(ac: Aircraft, values: dict):
+    """Mach number at the points: the speed over the speed of sound at the altitude (given or swept, else the
+    standard altitude of the density)."""
+    from . import equilibrium
+
+    V, rho, _, _ = flight_values(ac, values)
+    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
+    return equilibrium.mach_number(ac, V, rho, h)
+
+
 def _condition_increments(ac: Aircraft, values: dict) -> dict:
     """The lattice's change of the derivatives from the file's condition to the points (``equilibrium``)."""
     from . import equilibrium
 
     V, rho, m, gamma = flight_values(ac, values)
-    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
-    return equilibrium.condition_increments(ac, V, rho, m, gamma, equilibrium.mach_number(ac, V, rho, h))
+    return equilibrium.condition_increments(ac, V, rho, m, gamma, mach_at(ac, values))
 
 
 def _added(a: dict, b: dict) -> dict:
@@ -254,9 +269,7 @@ def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) 
     from . import equilibrium
 
     V, rho, m, gamma = flight_values(ac, values)
-    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
-    mach = equilibrium.mach_number(ac, V, rho, h)
-    st = equilibrium.lattice_states(ac, V, rho, m, gamma, mach, a)
+    st = equilibrium.lattice_states(ac, V, rho, m, gamma, mach_at(ac, values), a)
     n = st.alpha.size
     coeffs = {**st.coefficients, **derivs}
     af = airframe(ac)

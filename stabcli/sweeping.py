@@ -225,23 +225,11 @@ def _geometry_static(ac: Aircraft, values: dict):
 
     cfg = swept_geometry(ac.geometry, values)
     if ac.flight is not None and any(k in values for k in ("speed", "mach", "altitude", "density")):
-        cfg = cfg._replace(mach=_mach(ac, values))
+        cfg = cfg._replace(mach=airplane.mach_at(ac, values))
     try:
         return static_stability(cfg)
     except ValueError as exc:  # e.g. a fuselage length that puts the wing root outside the K_f table
         raise AnalysisError(f"{ac.file}: {exc}") from None
-
-
-def _mach(ac: Aircraft, values: dict):
-    """Mach number at the points: the speed over the speed of sound at the altitude (given, swept, or the
-    standard altitude of the density)."""
-    from .core.atmosphere import altitude_for_density, isa
-
-    V, rho, _, _ = airplane.flight_values(ac, values)
-    h = values.get("altitude", ac.flight.altitude)
-    if h is None or "density" in values:
-        h = altitude_for_density(rho)
-    return V / isa(h).speed_of_sound
 
 
 def _batch_modes(A, states, n):
