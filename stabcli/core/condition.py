@@ -8,7 +8,9 @@ which returns the dimensional stability-axis derivatives of that condition about
 What moves with the condition (Etkin & Reid 1996, Sec. 4.4 and Tables 4.4-4.5)::
 
     CL  = W cos(gamma) / (q_bar S),  q_bar = rho V^2 / 2          (steady straight flight, lift holds weight)
-    alpha_body = alpha_body,ref + (CL - CL_ref) / CL_alpha          (the linear lift curve)
+    alpha_body = alpha_body,ref + (CL - CL_ref) / CL_alpha          (the linear lift curve; with the elevator's
+                                                                     CL_de, Cm_de, alpha and delta_e for lift and
+                                                                     Cm = 0 about the c.g. together: ``retrimmed``)
     CD  = CD0 + k CL^2, CD_alpha = 2 k CL CL_alpha                   (a drag polar, when the file gives one)
     CD  = CD_ref + CD_alpha (alpha - alpha_ref)                      (otherwise: the file's linear drag in alpha)
     CT  = CD + W sin(gamma) / (q_bar S)                              (thrust holds drag and the weight component)
@@ -21,7 +23,8 @@ gives them at one condition and nothing in it says how they vary; they are dimen
 moments they give still scale with q_bar. The lift-dependent lateral terms (Cl_r ~ CL/4, Cn_p ~ -CL/8 for a
 wing) are among those held.
 
-Moving the moment reference (``transfer``) is exact rigid-body kinematics, lateral as well as longitudinal:
+Moving the moment reference (``transfer``) is exact rigid-body kinematics, lateral as well as longitudinal (and
+``trimmed_transfer`` adds the speed derivative of the trim control's moment that holds the moved c.g.):
 forces are unchanged, moments M' = M - d x F, and the velocity of the old reference point is
 v = v' + d x omega, so the derivatives transform as J' = T J S (Etkin & Reid 1996, Sec. 4.4 and Ch. 4
 reference-point transfer; for the lateral set, e.g. N_v' = N_v + a Y_v and N_r' = N_r + a (N_v + Y_r) + a^2 Y_v
@@ -143,23 +146,22 @@ def retrimmed(af: Airframe, cond: Condition) -> tuple[dict, object, object]:
     dCL = CL - c0["CL"]
     a = np.asarray(cond.cg_aft, dtype=float)
     d_e = None
-    if af.elevator is not None and np.all(np.asarray(CL_alpha * af.elevator[2] - af.elevator[0] * Cm_alpha) != 0):
+    det = None if af.elevator is None else CL_alpha * af.elevator[2] - af.elevator[0] * Cm_alpha
+    d_alpha = _ratio(dCL, CL_alpha)
+    if det is not None and np.all(np.asarray(det) != 0):
         CL_de, _, Cm_de = af.elevator
-        det = CL_alpha * Cm_de - CL_de * Cm_alpha
-        d_alpha = _ratio(dCL, CL_alpha)
         for _ in range(3):
             moment = -(a / af.c) * C_W * np.cos(af.alpha_body + d_alpha + cond.gamma)
             d_alpha = (dCL * Cm_de - CL_de * moment) / det
             d_e = (CL_alpha * moment - Cm_alpha * dCL) / det
-    else:
-        d_alpha = _ratio(dCL, CL_alpha)
     out = {**c0, "CL": CL}
     if af.polar is not None:
         CD0, k = af.polar
         out["CD"], out["CD_alpha"] = CD0 + k * CL**2, 2 * k * CL * CL_alpha
     else:
-        CD_de = af.elevator[1] if af.elevator is not None and d_e is not None else 0.0
-        out["CD"] = c0.get("CD", 0.0) + c0.get("CD_alpha", 0.0) * d_alpha + CD_de * (0.0 if d_e is None else d_e)
+        out["CD"] = c0.get("CD", 0.0) + c0.get("CD_alpha", 0.0) * d_alpha
+        if d_e is not None:
+            out["CD"] = out["CD"] + af.elevator[1] * d_e
     if af.thrust_exponent is not None:
         out["CT_u"] = (af.thrust_exponent - 2) * (out["CD"] + C_W * np.sin(cond.gamma))
     return out, af.alpha_body + d_alpha, d_e
