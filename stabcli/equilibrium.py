@@ -160,7 +160,7 @@ def _trimmed(ac, model: _Model, CL, mach, cg_aft):
             x = cg_aft[s]
             sol = solver.moved(sol, np.stack([ref.point[0] + x, np.full(x.shape, ref.point[1]),
                                               np.full(x.shape, ref.point[2])], -1))  # fmt: skip
-        parts.append(_analysed(model, sol, CL[s], _start(ac, CL[s])))
+        parts.append(_analysed(ac, model, sol, CL[s], _start(ac, CL[s])))
     return _assembled(ac, model, parts, cg_aft)
 
 
@@ -182,11 +182,14 @@ def _check(ac, alpha, residual, CL):
         raise AnalysisError(f"{ac.file}: no trim at CL {CL[i]:.4g}: {why}")
 
 
-def _analysed(model: _Model, sol, CL, start=None):
+def _analysed(ac, model: _Model, sol, CL, start=None):
     from .core import vlm
 
-    return vlm.analyse(model.lattice, model.ref, mach=sol.mach, CL=CL, cd0=model.cd0, options=model.options,
-                       solution=sol, start=start)  # fmt: skip
+    try:
+        return vlm.analyse(model.lattice, model.ref, mach=sol.mach, CL=CL, cd0=model.cd0, options=model.options,
+                           solution=sol, start=start)  # fmt: skip
+    except ValueError as exc:
+        raise AnalysisError(f"{ac.file}: {exc}") from None
 
 
 def _start(ac, CL):

@@ -115,11 +115,13 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
             parts += [_avl(s, r, mach, CL, cd0, o) for s, r, _, o, _ in models]
             continue
         lattices = [vlm.build_lattice(m[0]) for m in models]
-        if len({lat.rc.shape for lat in lattices}) == 1:
-            a = vlm.analyse(vlm.stack(lattices), ref, mach=mach, CL=CL, cd0=cd0, options=options)
-            parts.append(a)
-        else:  # panel counts that change with the geometry: one at a time
-            parts += [vlm.analyse(lat, ref, mach=mach, CL=CL, cd0=cd0, options=options) for lat in lattices]
+        try:
+            if len({lat.rc.shape for lat in lattices}) == 1:
+                parts.append(vlm.analyse(vlm.stack(lattices), ref, mach=mach, CL=CL, cd0=cd0, options=options))
+            else:  # panel counts that change with the geometry: one at a time
+                parts += [vlm.analyse(lat, ref, mach=mach, CL=CL, cd0=cd0, options=options) for lat in lattices]
+        except ValueError as exc:  # no trim, or a Mach number the lattice cannot fly
+            raise AnalysisError(f"{ac.file}: {exc}") from None
     apparent = None
     if options.apparent_mass and geometries is None:  # the file's own lattice: its air's apparent mass, in the
         lat = lattices[0] if method != "avl" else vlm.build_lattice(models[0][0])  # stability axes of its trim

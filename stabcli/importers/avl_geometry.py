@@ -37,14 +37,18 @@ def _lines(text: str):
 
 
 def _nums(text: str, n: int, what: str, line: int, source: str, *, at_least: int | None = None) -> list[float]:
+    """The numbers a data line gives, read as AVL reads them. Exactly ``n`` (``at_least`` None): Fortran's
+    list-directed READ, the first n items, whatever follows ignored (a label: ``0.0   Mach``). Otherwise AVL's
+    GETFLT: up to ``n`` items, of which at least ``at_least``; every item read must be a number."""
+    tokens = text.replace(",", " ").split("/")[0].split()[:n]
     try:
-        values = _floats(text.replace(",", " "), line, what)
+        values = _floats(" ".join(tokens), line, what)
     except AvlError as exc:
         raise AvlError(exc.message, line, source) from None
     need = n if at_least is None else at_least
     if len(values) < need:
         raise AvlError(f"{what}: expected {need} number(s), found {len(values)}", line, source)
-    return values[:n] if at_least is None else values
+    return values
 
 
 def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> dict:
@@ -76,7 +80,7 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
     out = {"title": title, "mach": mach, "iysym": int(sym[0]), "sref": sref, "cref": cref, "bref": bref,
            "ref": ref, "cdp": 0.0, "surfaces": [], "bodies": [], "core": None, "notes": []}  # fmt: skip
     rest = list(it)
-    if rest and re.fullmatch(r"[-+0-9.eEdD, ]+", rest[0][1]):
+    if rest and _is_number(rest[0][1].replace(",", " ").split()[0]):  # AVL: CDp if the line starts with a number
         out["cdp"] = _nums(rest[0][1], 1, "CDp", rest[0][0], source)[0]
         rest = rest[1:]
     k = 0
@@ -98,9 +102,9 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
         n, line = rest[k]
         k += 1
         key = line[:4].upper()
-        if key not in KEYWORDS:
-            raise AvlError(f"{line.split()[0]!r} is not an AVL keyword stabcli knows ({', '.join(KEYWORDS)})",
-                           n, source)  # fmt: skip
+        if key not in KEYWORDS:  # AVL skips a line it does not recognise, and says so: so does the import
+            out["notes"].append(f"line {n} ignored, as AVL ignores it (not a keyword it knows): {line[:60]!r}")
+            continue
 
         def arg(what, key=key, n=n):
             nonlocal k
@@ -120,7 +124,7 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
                 body = (name.strip(), n)
                 out["bodies"].append(body)
                 continue
-            c = _nums(counts, 2, "Nchord Cspace [Nspan Sspace]", m2, source, at_least=2)
+            c = _nums(counts, 4, "Nchord Cspace [Nspan Sspace]", m2, source, at_least=2)
             surf = {"name": name.strip(), "line": n, "n_chord": int(c[0]), "c_space": c[1],
                     "n_span": int(c[2]) if len(c) > 2 and c[2] > 0 else None,
                     "s_space": c[3] if len(c) > 3 else 1.0, "sections": [], "y_duplicate": None,
@@ -172,7 +176,7 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
             if sec is not None:
                 surf["sections"].append(_section(sec))
             m, vals = arg("Xle Yle Zle Chord Ainc [Nspan Sspace]")
-            v = _nums(vals, 5, "Xle Yle Zle Chord Ainc [Nspan Sspace]", m, source, at_least=5)
+            v = _nums(vals, 7, "Xle Yle Zle Chord Ainc [Nspan Sspace]", m, source, at_least=5)
             sec = {"le": tuple(v[:3]), "chord": v[3], "incidence": math.radians(v[4]),
                    "n_span": int(v[5]) if len(v) > 5 and v[5] > 0 else None,
                    "s_space": v[6] if len(v) > 6 else 1.0,
@@ -181,13 +185,15 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
             raise AvlError(f"{key} before the surface's first SECTION", n, source)
         elif key == "NACA":
             m, vals = arg("the 4-digit designation")
-            digits = vals.split()[0] if vals.split() else ""
+            digits, _, after = vals.strip().partition(" ")
+            _full_chord(after, "NACA", m, source)
             if not re.fullmatch(r"\d{4}", digits):
                 raise AvlError(f"NACA {digits!r}: stabcli reads 4-digit designations", m, source)
             sec["camber"] = naca_camber(digits)
         elif key == "AFIL":
             m, vals = arg("the airfoil file name")
-            name = vals.split()[0] if vals.split() else ""
+            name, after = _file_name(vals)
+            _full_chord(after, "AFILE", m, source)
             sec["camber"] = _airfoil_file(base / name, m, source)._replace(file=name)
         elif key == "AIRF":
             out.setdefault("inline_airfoils", []).append(n)
@@ -198,17 +204,19 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
             sec["claf"] = _nums(vals, 1, "CLAF", m, source)[0]
         elif key == "CONT":
             m, vals = arg("name gain Xhinge XYZhvec SgnDup")
-            parts = vals.split()
-            if len(parts) < 7:
-                raise AvlError("CONTROL: expected name gain Xhinge Xhvec Yhvec Zhvec SgnDup", m, source)
-            v = _nums(" ".join(parts[-6:]), 6, "CONTROL values", m, source)
-            sec["controls"].append(Control(" ".join(parts[:-6]), v[0], v[1],
-                                           tuple(v[2:5]), v[5]))  # fmt: skip
-        elif key == "DESI":
+            name, _, numbers = vals.partition(" ")  # AVL: the name runs to the first blank
+            v = _nums(numbers, 6, "CONTROL gain Xhinge Xhvec Yhvec Zhvec SgnDup", m, source, at_least=0)
+            # AVL's defaults for the numbers a line leaves out: gain 1, Xhinge 0, hinge vector 0 (along the hinge
+            # line), SgnDup +1 (a hinge vector needs all three components)
+            hinge = tuple(v[2:5]) if len(v) >= 5 else (0.0, 0.0, 0.0)
+            sec["controls"].append(Control(name, v[0] if v else 1.0, v[1] if len(v) > 1 else 0.0, hinge,
+                                           v[5] if len(v) > 5 else 1.0))  # fmt: skip
+        elif key == "DESI":  # a design variable: an incidence change of gain x its value, 0 unless set
             m, vals = arg("name weight")
-            parts = vals.split()
-            if len(parts) >= 2 and _nums(parts[-1], 1, "DESIGN weight", m, source)[0] != 0:
-                raise AvlError("DESIGN variables (incidence design changes) are not modelled", m, source)
+            name, _, numbers = vals.partition(" ")
+            gain = _nums(numbers, 1, "DESIGN weight", m, source, at_least=0)
+            out["notes"].append(f"DESIGN {name!r} (line {m}, gain {gain[0] if gain else 1.0:g}) at its value 0, "
+                                "as AVL has it until a run case sets it: no incidence change")  # fmt: skip
     close_surface()
     if out["bodies"]:
         out["notes"].append(
@@ -219,6 +227,32 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
             "moment with a `geometry.fuselage` section (Gilruth K_f) if it matters."
         )
     return out
+
+
+def _file_name(line: str) -> tuple[str, str]:
+    """AVL's AFILE/BFILE line: a file name, in double quotes if it has blanks, then what follows it."""
+    if '"' in line:
+        first = line.index('"')
+        end = line.find('"', first + 1)
+        if end > first + 1:
+            return line[first + 1 : end], line[end + 1 :]
+    name, _, after = line.strip().partition(" ")
+    return name, after
+
+
+def _full_chord(after: str, what: str, line: int, source: str):
+    """An airfoil's optional x/c range (X1 X2 after the name or designation): stabcli takes the whole chord."""
+    if after.split() and _nums(after, 2, f"{what} X1 X2", line, source) != [0.0, 1.0]:
+        raise AvlError(f"{what}: a part of the airfoil's chord (X1 X2 = {after.strip()}) is not modelled; stabcli "
+                       "takes its camber line from 0 to 1", line, source)  # fmt: skip
+
+
+def _is_number(token: str) -> bool:
+    try:
+        _floats(token, 0, "")
+    except AvlError:
+        return False
+    return True
 
 
 def _airfoil_file(path: Path, line: int, source: str) -> Camber:
@@ -270,6 +304,8 @@ def in_metres(surfaces, L: float):
 
 
 # --- the .run file ------------------------------------------------------------------------------------------
+# what AVL writes for a run case's units when no .mass file set them (the .avl's own length and time units)
+AVL_UNITS = ("Lunit/Tunit", "Munit/Lunit^3", "Lunit/Tunit^2", "Lunit", "Munit")
 _SPEED = {"m/s": 1.0, "ft/s": 0.3048, "km/h": 1 / 3.6, "kt": 0.514444, "in/s": 0.0254, "mph": 0.44704}
 _DENS = {"kg/m^3": 1.0, "slug/ft^3": 515.378818, "kg/m3": 1.0, "g/cm^3": 1000.0}
 _ACC = {"m/s^2": 1.0, "ft/s^2": 0.3048, "m/s2": 1.0}
@@ -279,11 +315,11 @@ def parse_run(text: str, source: str = "<run>") -> list[dict]:
     """The run cases of an AVL .run file: [{"name", "line", "values": {name: value}, "units": {name: unit},
     "lines": {name: line}}]. The "name -> name = value" constraint lines are skipped; values as written."""
     cases: list[dict] = []
-    for i, raw in enumerate(text.splitlines()):
+    for i, raw in enumerate(text.replace("\x00", " ").splitlines()):  # AVL pads unnamed unit fields with NULs
         m = re.match(r"\s*Run case\s+(\d+)\s*:\s*(.*?)\s*$", raw)
         if m:
             cases.append({"name": m.group(2), "number": int(m.group(1)), "line": i + 1, "values": {}, "units": {},
-                          "lines": {}})  # fmt: skip
+                          "lines": {}, "source": source})  # fmt: skip
             continue
         if not cases or "->" in raw:
             continue
@@ -304,12 +340,15 @@ def run_condition(case: dict, source: str) -> dict:
     """Velocity [m/s], density [kg/m^3], gravity [m/s^2], CL, CDo, Mach of a run case, converted by its unit
     names (AVL writes them from the .mass file's unit names)."""
     v, u, where = case["values"], case["units"], case["lines"]
+    source = case.get("source", source)
     out = {}
     for key, ours, table in (("velocity", "speed", _SPEED), ("density", "density", _DENS),
                              ("grav.acc.", "gravity", _ACC)):  # fmt: skip
         if key not in v:
             continue
         unit = u.get(key, "")
+        if unit in AVL_UNITS:  # AVL's own unit names, written when no .mass file named them: taken as SI
+            unit = ""
         if unit and unit not in table:
             raise AvlError(
                 f"{key}: unit {unit!r} not known; expected one of {', '.join(table)}", where[key], source
@@ -432,6 +471,9 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
     if avl.get("inline_airfoils"):
         raise AvlError("AIRFOIL with inline coordinates: stabcli's file refers to airfoil files; save the "
                        "coordinates to a file and use AFILE", avl["inline_airfoils"][0], source)  # fmt: skip
+    if not avl["surfaces"]:
+        raise AvlError("the file has no SURFACE (its BODY entries are not modelled by stabcli's lattice): "
+                       "there is nothing to analyse", 1, source)  # fmt: skip
     notes = list(avl["notes"])
     L = mass["units"]["Lunit"]["si"] if mass else 1.0
     if mass:

@@ -110,6 +110,32 @@ def _quiet():
         os.close(null)
 
 
+def _stability_coefficients(tf: dict, sd: dict, cd0: float) -> dict:
+    """stabcli's keys of OptVL's total forces and stability derivatives."""
+    coeffs = {"CL": float(tf["CL"]), "CD": float(tf["CD"]), "CDi": float(tf["CDff"]), "CD0": cd0}
+    coeffs.update({k: float(sd[v]) for k, v in _STAB.items() if v in sd})
+    return coeffs
+
+
+def avl_file_derivatives(path: Path, alpha: float) -> dict:
+    """AVL (OptVL) on an .avl file as it is (its own header: Mach, references, CDp; AFILE paths from its
+    folder) at body angle of attack ``alpha`` [rad], no rotation, controls at 0: stabcli's keys of the total
+    forces and stability derivatives (as ``avl_analysis``)."""
+    optvl = load_optvl()
+    path = Path(path).resolve()
+    here = os.getcwd()
+    try:
+        os.chdir(path.parent)  # AVL opens AFILE and BFILE paths from the current folder
+        with _quiet():
+            ovl = optvl.OVLSolver(geo_file=path.name)
+            ovl.set_variable("alpha", math.degrees(alpha))
+            ovl.execute_run()
+            sd, tf = ovl.get_stab_derivs(), ovl.get_total_forces()
+    finally:
+        os.chdir(here)
+    return _stability_coefficients(tf, sd, 0.0)
+
+
 _STAB = {  # stabcli key <- OptVL get_stab_derivs key (stability axes, AVL's "standard" signs = stabcli's)
     "CL_alpha": "dCL/dalpha", "CD_alpha": "dCD/dalpha", "Cm_alpha": "dCm/dalpha", "CY_alpha": "dCY/dalpha",
     "Cl_alpha": "dCl'/dalpha", "Cn_alpha": "dCn'/dalpha",
@@ -169,8 +195,7 @@ def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0
             sd, tf, cd = ovl.get_stab_derivs(), ovl.get_total_forces(), ovl.get_control_stab_derivs()
             a = math.radians(float(ovl.get_variable("alpha")))
             defl = {k: math.radians(float(v)) for k, v in ovl.get_control_deflections().items()}
-    coeffs = {"CL": float(tf["CL"]), "CD": float(tf["CD"]), "CDi": float(tf["CDff"]), "CD0": cd0}
-    coeffs.update({k: float(sd[v]) for k, v in _STAB.items() if v in sd})
+    coeffs = _stability_coefficients(tf, sd, cd0)
     controls = {}
     for n in names:
         get = lambda C, n=n: float(cd[f"d{C}/d{n}"]) * DEG  # noqa: E731  per degree -> per radian

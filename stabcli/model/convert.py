@@ -106,7 +106,8 @@ class _Converter:
                 key=True,
             )
         reference = self.reference()
-        dynamic = aero is not None or "lattice" in d  # the equations of motion will be set up
+        # the equations of motion will be set up; a lattice alone also gives derivatives at an angle of attack
+        dynamic = aero is not None
         mass, gravity = self.mass(needed=dynamic)
         inertia = self.inertia(aero, reference, mass)
         flight = self.flight(needed=dynamic, delft=(aero or {}).get("delft"), reference=reference, m=mass)

@@ -61,12 +61,15 @@ def lattice(conv, reference, geometry):
         if len(rs["sections"]) < 2:
             conv.fail((*sp, "sections"), f"found {len(rs['sections'])} section(s), expected at least two",
                       "a surface runs from one section to the next: give its root and tip")  # fmt: skip
-        if int(su["n_chord"]) != su["n_chord"]:
-            conv.fail((*sp, "n_chord"), f"found {su['n_chord']}, expected a whole number of panels")
+        for key in ("n_chord", "n_span"):
+            if key in su and (int(su[key]) != su[key] or su[key] < 1):
+                conv.fail((*sp, key), f"found {su[key]}, expected a whole number of panels (at least 1)")
         sections = []
         for j, rsec in enumerate(rs["sections"]):
             qp = (*sp, "sections", j)
             x = conv.convert(rsec, sec_spec)
+            if "n_span" in x and (int(x["n_span"]) != x["n_span"] or x["n_span"] < 1):
+                conv.fail((*qp, "n_span"), f"found {x['n_span']}, expected a whole number of strips (at least 1)")
             camber = None
             if "naca" in x and "airfoil" in x:
                 conv.fail((*qp, "airfoil"), "both `naca` and `airfoil` are given, expected one", key=True)

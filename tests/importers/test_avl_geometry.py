@@ -44,9 +44,10 @@ def test_trainer_surfaces_sections_and_controls_are_read():
     ("text", "line", "phrase"),
     [
         ("NOLOAD\n", 13, "NOLOAD"),
-        ("FROB\n1 2 3\n", 13, "'FROB' is not an AVL keyword"),
         ("SECTION\n0 1 0 0.2\n", 12, "expected 5 number(s), found 4"),
+        ("SECTION\n0 1 0 0.2 zero\n", 12, "'zero' is not a number"),
         ("NACA\n23012\n", 14, "4-digit"),
+        ("NACA\n2412 0.1 0.9\n", 14, "part of the airfoil's chord"),
     ],
 )
 def test_what_cannot_be_read_is_refused_at_its_line(text, line, phrase):
@@ -56,6 +57,23 @@ def test_what_cannot_be_read_is_refused_at_its_line(text, line, phrase):
     with pytest.raises(AvlError) as exc:
         parse_avl(head + text, "x.avl")
     assert exc.value.line == line and phrase in exc.value.message and exc.value.source == "x.avl"
+
+
+def test_the_file_is_read_as_avl_reads_it():
+    """AVL 3.52's ainput.f: a header line's numbers are Fortran list-directed reads, so a label may follow them
+    (``0.0  Mach``, as seven files of AVL's runs/ folder have); a CDp line is one that starts with a number; a
+    CONTROL line's missing numbers take AVL's defaults (gain 1, Xhinge 0, hinge vector 0, SgnDup +1); a line that
+    is no keyword (``END``) is ignored, as AVL ignores it, and the import says so; DESIGN is at its value 0 (no
+    incidence change); AFILE takes a name in double quotes."""
+    text = ("t\n0.0   Mach\n0 0 0.0   iYsym iZsym Zsym\n1 0.2 4   Sref Cref Bref\n0 0 0  Xref\n0.01 CDp\n"
+            "SURFACE\nW\n4 1.0 8 1.0\nSECTION\n0 0 0 0.2 0\nCONTROL\nflap 1.0\nDESIGN\ntwist 1.0\n"
+            "SECTION\n0 2 0 0.2 0\nCONTROL\nflap\nEND\n")  # fmt: skip
+    d = parse_avl(text, "x.avl")
+    assert (d["mach"], d["sref"], d["ref"], d["cdp"]) == (0.0, 1.0, (0.0, 0.0, 0.0), 0.01)
+    first, second = (s.controls[0] for s in d["surfaces"][0].sections)
+    assert first == vlm.Control("flap", 1.0, 0.0, (0.0, 0.0, 0.0), 1.0) == second
+    assert any("line 20 ignored" in n and "END" in n for n in d["notes"])
+    assert any("DESIGN 'twist'" in n for n in d["notes"])
 
 
 def test_ground_effect_is_refused_and_a_body_is_reported_not_dropped():

@@ -169,6 +169,9 @@ def analyse(
                 small = np.abs(step).max() < 1e-12
             else:
                 J = jac[..., [0, 4], :]
+                if not np.all(np.abs(np.linalg.det(J)) > 1e-300):
+                    raise ValueError(f"no trim: the pitch control {names[pitch]!r} does not change the pitching "
+                                     "moment independently of the lift")  # fmt: skip
                 step = np.linalg.solve(J, res[..., None])[..., 0]
                 a = a - step[..., 0]
                 delta[..., pitch] -= step[..., 1]
