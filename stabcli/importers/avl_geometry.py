@@ -508,10 +508,11 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
         out += ["  inertia:", "    axes: body    # AVL's x aft, z up turned to x forward, z down (Ixz unchanged)"]
         out += [f"    {k}: {f(ib[k])}" for k in ("Ixx", "Iyy", "Izz", "Ixz")] + [""]
     rho = cond.get("density", (mass or {}).get("rho"))
-    if "speed" in cond and rho:
+    if cond.get("speed", 0.0) > 0 and rho:
         out += ["flight:", f"  speed: {f(cond['speed'])}    # m/s", f"  density: {f(rho)}    # kg/m^3", ""]
-    else:
-        out += ["# flight: (no .run case with velocity and density: add speed and density)", ""]
+    else:  # AVL writes velocity 0 for a run case that never set one
+        why = "velocity 0" if "speed" in cond else "no velocity" if run is not None else "no .run case"
+        out += [f"# flight: ({why}, so no flight condition: add speed and density)", ""]
     out += ["lattice:", f"  reference_point: [{', '.join(f(v) for v in point)}]", f"  cd0: {f(cd0)}"]
     if avl["core"] is not None:
         out += [f"  core_chord: {f(avl['core'][0])}", f"  core_width: {f(avl['core'][1])}"]

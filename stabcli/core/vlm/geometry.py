@@ -174,33 +174,22 @@ def naca_camber(designation: str, n: int = 50) -> Camber:
     return Camber(tuple(x), tuple(np.where(x == p, 0.0, slope)), designation)
 
 
-def airfoil_camber(x, z, n: int = 60) -> Camber:
-    """Camber-line slope from airfoil coordinates (x, z), from the trailing edge over the upper surface to the
-    leading edge and back (the usual .dat order), or the other way round: the mean of the two surfaces,
-    normalised to the chord from the leading edge (smallest x) to the trailing edge."""
-    x, z = np.asarray(x, float), np.asarray(z, float)
-    le = int(np.argmin(x))
-    a, b = (x[: le + 1][::-1], z[: le + 1][::-1]), (x[le:], z[le:])
-    x0 = x[le]
-    x1 = max(x.max(), x0 + 1e-12)
-    chord = x1 - x0
-    xs = x0 + chord * (1 - np.cos(np.linspace(0.0, math.pi, n))) / 2
-    za = np.interp(xs, *_increasing(*a))
-    zb = np.interp(xs, *_increasing(*b))
-    camber = 0.5 * (za + zb) / chord
-    s = (xs - x0) / chord
-    return Camber(tuple(s), tuple(np.gradient(camber, s)))
+def airfoil_camber(x, z) -> Camber:
+    """Camber-line slope from airfoil coordinates (x, z) in AVL's order (from the trailing edge over one surface
+    to the leading edge and back), as AVL's AFILE computes it (``airfoil.camber_table``)."""
+    from .airfoil import camber_table
 
-
-def _increasing(x, z):
-    order = np.argsort(x, kind="stable")
-    return x[order], z[order]
+    stations, slopes = camber_table(x, z)
+    return Camber(tuple(stations), tuple(slopes))
 
 
 def _slope(camber: Camber | None, s) -> np.ndarray:
+    """The camber line's slope at chord fractions s: Akima's interpolation of its table, as AVL's MAKESURF."""
     if camber is None:
         return np.zeros_like(np.asarray(s, float))
-    return np.interp(s, camber.x, camber.slope)
+    from .airfoil import akima
+
+    return akima(camber.x, camber.slope, s)[0]
 
 
 # --- the lattice --------------------------------------------------------------------------------------------
@@ -245,7 +234,9 @@ def _surface_strips(surface: Surface, controls: list[str]):
     le = np.array([s.le for s in secs], float) * sc + tr
     chords = np.array([s.chord for s in secs]) * sc[0]
     inc = np.array([s.incidence for s in secs]) + surface.angle
-    yz = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(le[:, 1]), np.diff(le[:, 2])))])
+    # AVL's MAKESURF spaces the strips by the arc length of the sections as written, before SCALE
+    raw = np.array([s.le for s in secs], float)
+    yz = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(raw[:, 1]), np.diff(raw[:, 2])))])
     ypt, ycp, at = _span_nodes(surface, yz)
     strips = []
     for k in range(len(secs) - 1):
