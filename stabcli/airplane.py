@@ -182,11 +182,11 @@ def flight_values(ac: Aircraft, values: dict) -> tuple:
     h = values.get("altitude", f.altitude)
     rho = values["density"] if "density" in values else isa(h).density if "altitude" in values else f.density
     if "mach" in values:
-        if h is None:
-            raise UsageError(
-                f"{ac.file}: a Mach sweep needs the altitude (speed of sound): give `flight: altitude:`"
-            )
-        V = values["mach"] * isa(h).speed_of_sound
+        a = _given_speed_of_sound(ac) if "altitude" not in values else None
+        if a is None and h is None:
+            raise UsageError(f"{ac.file}: a Mach sweep needs the speed of sound: give `flight: altitude:` (or "
+                             "`mach:` beside `speed:`)")  # fmt: skip
+        V = values["mach"] * (a if a is not None else isa(h).speed_of_sound)
     else:
         V = values.get("speed", f.speed)
     m = values["mass"] if "mass" in values else values["weight"] / ac.gravity if "weight" in values else ac.mass
@@ -242,13 +242,26 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
     return Point(d, m, (Ixx, Iyy, Izz, Ixz), V, rho, gamma, alpha_x, ac.gravity, None, sm)
 
 
+def _given_speed_of_sound(ac: Aircraft) -> float | None:
+    """V / M of a file that gives both `speed` and `mach` (a non-standard day) [m/s], else None."""
+    f = ac.flight
+    return f.speed / f.mach if f.mach_given and f.mach else None
+
+
 def mach_at(ac: Aircraft, values: dict):
-    """Mach number at the points: the speed over the speed of sound at the altitude (given or swept, else the
-    standard altitude of the density)."""
+    """Mach number at the points: the swept Mach; else the speed over the speed of sound of the file's own day
+    (its `speed` over its `mach`, when it gives both; 0 stays 0), at a swept altitude that of the standard
+    atmosphere; else at the altitude (given or swept, else the standard altitude of the density)."""
     from . import equilibrium
 
+    f = ac.flight
     V, rho, _, _ = flight_values(ac, values)
-    h = values.get("altitude", ac.flight.altitude) if "density" not in values else None
+    if "mach" in values:
+        return values["mach"]
+    if f.mach_given and "altitude" not in values:
+        a = _given_speed_of_sound(ac)
+        return V / a if a else 0.0 * np.asarray(V, float)
+    h = values.get("altitude", f.altitude) if "density" not in values else None
     return equilibrium.mach_number(ac, V, rho, h)
 
 

@@ -509,7 +509,9 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
         out += [f"    {k}: {f(ib[k])}" for k in ("Ixx", "Iyy", "Izz", "Ixz")] + [""]
     rho = cond.get("density", (mass or {}).get("rho"))
     if cond.get("speed", 0.0) > 0 and rho:
-        out += ["flight:", f"  speed: {f(cond['speed'])}    # m/s", f"  density: {f(rho)}    # kg/m^3", ""]
+        mach, where = (cond["Mach"], "the run case's") if "Mach" in cond else (avl["mach"], "the .avl header's")
+        out += ["flight:", f"  speed: {f(cond['speed'])}    # m/s", f"  density: {f(rho)}    # kg/m^3",
+                f"  mach: {f(mach)}    # {where} Prandtl-Glauert Mach number, as AVL flies it", ""]  # fmt: skip
     else:  # AVL writes velocity 0 for a run case that never set one
         why = "velocity 0" if "speed" in cond else "no velocity" if run is not None else "no .run case"
         out += [f"# flight: ({why}, so no flight condition: add speed and density)", ""]

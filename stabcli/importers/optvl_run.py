@@ -78,6 +78,8 @@ def load_optvl():
     """The ``optvl`` module, with the stale-link trap repaired and its libraries preloaded."""
     import ctypes
 
+    # AVL's Fortran output unbuffered, so that it goes where ``_quiet`` sends it and not to stdout at exit
+    os.environ.setdefault("GFORTRAN_UNBUFFERED_PRECONNECTED", "y")
     libs = _libs_folder()
     repair_libs_link(libs)
     pending = sorted(p for p in libs.iterdir() if ".so" in p.name) if libs.is_dir() else []

@@ -39,6 +39,7 @@ class Flight(NamedTuple):
     alpha0: float  # body-axis angle of attack of the reference condition [rad] (0 where not given)
     gamma0: float  # flight-path angle [rad]
     alpha_given: bool = True  # the file gives alpha_deg (else alpha0 = 0 stands for "unknown")
+    mach_given: bool = False  # the file gives `mach` beside `speed`: the speed of sound is V / M (a given day)
 
     @property
     def dynamic_pressure(self) -> float:

@@ -442,7 +442,10 @@ class _Converter:
                 )
             return None
         f = self.section(path)
-        self.one_of(path, f, "speed", "mach")
+        if "speed" not in f and "mach" not in f:
+            self.fail(
+                path, "neither `speed` nor `mach` is given", "add `speed:` (and `mach:` for a non-standard day)"
+            )
         h = f.get("altitude")
         atmosphere = None
         if h is not None:
@@ -484,15 +487,19 @@ class _Converter:
                 "mu_b = mu_c c/b: check b and c",
                 key=True,
             )
-        if "mach" in f and h is None:
+        if "mach" in f and "speed" not in f and (h is None or f["mach"] == 0):
             self.fail(
                 (*path, "mach"),
-                "`mach` needs `altitude` for the speed of sound",
-                "add `altitude:` or give `speed:` instead",
+                "`mach` without `speed` needs `altitude` for the speed of sound" if h is None else
+                "`mach: 0` without `speed` gives no airspeed",
+                "add `altitude:`, or give `speed:` too (then `mach` is the Mach number of the compressibility "
+                "corrections: a non-standard day, AVL's run-case Mach)",
                 key=True,
-            )
+            )  # fmt: skip
         density = f.get("density", atmosphere.density if atmosphere else math.nan)
-        if "mach" in f:
+        if "mach" in f and "speed" in f:  # both: the Mach number as given (its speed of sound is V / M)
+            speed, mach = f["speed"], f["mach"]
+        elif "mach" in f:
             speed = f["mach"] * (atmosphere.speed_of_sound if atmosphere else math.nan)
             mach = f["mach"]
         else:
@@ -507,6 +514,7 @@ class _Converter:
             math.radians(f.get("alpha_deg", 0.0)),
             math.radians(f.get("gamma_deg", 0.0)),
             "alpha_deg" in f,
+            "mach" in f and "speed" in f,
         )
 
     def plausible_flight(self, f: dict, speed: float, density: float, atmosphere):

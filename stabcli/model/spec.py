@@ -487,8 +487,15 @@ AIRCRAFT = Section(
             "Reference flight condition",
             {
                 "altitude": Num("Altitude (geometric); gives ISA density and speed of sound", LENGTH),
-                "speed": Num("True airspeed V; or give `mach`", SPEED, gt=0, ge=1e-3, lt=1e6),
-                "mach": Num("Mach number; or give `speed`", NONE, gt=0, ge=1e-6, lt=100),
+                "speed": Num("True airspeed V; or give `mach` (with `altitude`)", SPEED, gt=0, ge=1e-3, lt=1e6),
+                "mach": Num(
+                    "Mach number: with `altitude` alone it gives the speed; with `speed` it is the Mach "
+                    "number of the compressibility corrections as given (a non-standard day; AVL's run-case "
+                    "Mach), 0 for incompressible",
+                    NONE,
+                    ge=0,
+                    lt=100,
+                ),
                 "density": Num("Air density (overrides the standard atmosphere)", DENSITY, gt=0, ge=1e-9, lt=1e4),
                 "alpha_deg": Num(
                     "Body-axis angle of attack at the reference condition (default 0)",

@@ -22,7 +22,7 @@ mass:
 flight:
   altitude: 12192      # m (40,000 ft)
   speed: 235.9         # m/s
-  mach: 0.8
+  mach: -0.8
   density: 0.3045      # kg/m^3
 
 aero:

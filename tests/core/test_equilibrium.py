@@ -213,13 +213,11 @@ def test_static_of_a_lattice_file_gives_avls_neutral_point(avl, cg):
 def test_trim_of_an_imported_avl_file_gives_avls_elevator(avl, tmp_path):
     """`import avl` of AVL's trainer (.avl, .mass, .run), then `trim`: the elevator and alpha of AVL's own trim
     of that run case (CL 0.3971 from the weight, Cm = 0 by the elevator; OptVL) within 0.05 deg, the issue's
-    tolerance. (stabcli flies the file at Mach 0.032, that of 11 m/s in the standard atmosphere of its density;
-    the run case says Mach 0: the import drops it, issue 16. At the same Mach the two agree to 1e-6 deg.)"""
+    tolerance; the import keeps the run case's Mach 0 (AVL's Prandtl-Glauert Mach, beside the speed), so the two
+    agree to 1e-6 deg."""
     import json
 
     from conftest import run
-
-    from stabcli import equilibrium
 
     folder = ROOT / "aircraft" / "avl"
     out = tmp_path / "trainer.yaml"
@@ -230,11 +228,9 @@ def test_trim_of_an_imported_avl_file_gives_avls_elevator(avl, tmp_path):
     ac = sources.resolve(load_aircraft(str(out)))
     surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
     theirs, _ = avl.avl_analysis(surfaces, ref, mach=0.0, CL=doc["CL"], cd0=cd0, options=options)
-    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(theirs.deflections["elevator"]), abs=0.05)
-    assert math.degrees(doc["alpha_body"]) == pytest.approx(math.degrees(theirs.alpha), abs=0.05)
-    mach = float(equilibrium.mach_number(ac, ac.flight.speed, ac.flight.density, ac.flight.altitude))
-    same, _ = avl.avl_analysis(surfaces, ref, mach=mach, CL=doc["CL"], cd0=cd0, options=options)
-    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(same.deflections["elevator"]), abs=1e-6)
+    assert ac.flight.mach == 0.0 and ac.flight.mach_given
+    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(theirs.deflections["elevator"]), abs=1e-6)
+    assert math.degrees(doc["alpha_body"]) == pytest.approx(math.degrees(theirs.alpha), abs=1e-6)
     W = ac.mass * ac.gravity
     assert doc["thrust"] == pytest.approx(doc["CD"] / doc["CL"] * W, rel=1e-12)  # level flight: T = D
 
@@ -363,3 +359,21 @@ def test_a_lattice_speed_sweep_point_has_avls_modes(avl, speed):
     for mode, s in named(lon, lat).items():
         theirs = eig[np.argmin(np.abs(eig - s))]
         assert abs(s - theirs) <= 0.006 * abs(theirs), (mode, s, theirs)
+
+
+def test_speed_and_mach_together_fly_the_given_mach(tmp_path):
+    """`flight: {speed, density, mach}`: the Mach number of the compressibility corrections as given (a
+    non-standard day, AVL's run-case Mach), not the standard atmosphere's: the trainer's lattice at Mach 0.3 gives
+    vlm.analyse's derivatives at Mach 0.3 (1e-12); a speed sweep scales that Mach with the speed (its speed of
+    sound V/M is the file's), and a Mach sweep flies at M V/M0."""
+    from stabcli.core import vlm
+
+    path = written(tmp_path, "mach.yaml", lambda doc: doc["flight"].update(mach=0.3))
+    ac = sources.resolve(load_aircraft(str(path)))
+    assert ac.flight.mach == 0.3 and ac.flight.mach_given
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    CL = ac.mass * ac.gravity / (ac.flight.dynamic_pressure * ref.S)
+    direct = vlm.scalar(vlm.analyse(vlm.build_lattice(surfaces), ref, mach=0.3, CL=CL, cd0=cd0, options=options))
+    assert ac.estimate.coefficients["CL_alpha"] == pytest.approx(direct.coefficients["CL_alpha"], rel=1e-12)
+    assert airplane.mach_at(ac, {"speed": 2 * ac.flight.speed}) == pytest.approx(0.6, rel=1e-12)
+    assert airplane.flight_values(ac, {"mach": 0.15})[0] == pytest.approx(0.5 * ac.flight.speed, rel=1e-12)

@@ -69,8 +69,14 @@ EXPECTED = [
     # --- cross-field ---
     ("weight-and-mass.yaml", 14, 3, "mass.mass", "both `weight` and `mass`", "remove `weight` or `mass`"),
     ("neither-weight-nor-mass.yaml", 12, 1, "mass", "neither `weight` nor `mass`", "add `weight:`"),
-    ("speed-and-mach.yaml", 25, 3, "flight.mach", "both `speed` and `mach`", "remove `speed` or `mach`"),
-    ("mach-without-altitude.yaml", 23, 3, "flight.mach", "`mach` needs `altitude`", "add `altitude:`"),
+    (
+        "mach-without-altitude.yaml",
+        23,
+        3,
+        "flight.mach",
+        "`mach` without `speed` needs `altitude`",
+        "add `altitude:`",
+    ),
     ("no-altitude-no-density.yaml", 22, 1, "flight", "neither `altitude` nor `density`", "add `altitude:`"),
     ("altitude-out-of-range.yaml", 23, 13, "flight.altitude", "expected -5000 to 86000 m", "file's units"),
     ("inertia-triangle.yaml", 15, 3, "mass.inertia", "violate the triangle inequality", "mixed units"),
@@ -168,7 +174,7 @@ EXPECTED = [
     ("several-mistakes.yaml", 8, 9, "reference.area", "found -511.0, expected a number > 0", None),
     ("several-mistakes.yaml", 10, 3, "reference.chrod", "unknown key", "did you mean 'chord'?"),
     ("several-mistakes.yaml", 20, 10, "mass.inertia.Ixz", "not positive definite", "sign convention"),
-    ("several-mistakes.yaml", 25, 3, "flight.mach", "both `speed` and `mach`", "remove `speed` or `mach`"),
+    ("several-mistakes.yaml", 25, 9, "flight.mach", "found -0.8, expected a number from 0 to 100", None),
     ("several-mistakes.yaml", 36, 5, "aero.dimensional.Z_u", "duplicate key 'Z_u' (first given at line 33)", None),
 ]
 
