@@ -187,7 +187,7 @@ def _analysed(ac, model: _Model, sol, CL, start=None):
 
     try:
         return vlm.analyse(model.lattice, model.ref, mach=sol.mach, CL=CL, cd0=model.cd0, options=model.options,
-                           solution=sol, start=start)  # fmt: skip
+                           solution=sol, start=start, deflections=ac.flight.controls)  # fmt: skip
     except ValueError as exc:
         raise AnalysisError(f"{ac.file}: {exc}") from None
 

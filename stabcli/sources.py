@@ -111,15 +111,17 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
         models = [lattice_model(ac, cfg) for cfg in cfgs[start : start + BATCH]]
         _, ref, cd0, options, notes = models[0]
         CL, mach = _condition(ac, ref.S)
+        fixed = ac.flight.controls
         if method == "avl":
-            parts += [_avl(s, r, mach, CL, cd0, o) for s, r, _, o, _ in models]
+            parts += [_avl(s, r, mach, CL, cd0, o, fixed) for s, r, _, o, _ in models]
             continue
         lattices = [vlm.build_lattice(m[0]) for m in models]
+        at = dict(mach=mach, CL=CL, cd0=cd0, options=options, deflections=fixed)
         try:
             if len({lat.rc.shape for lat in lattices}) == 1:
-                parts.append(vlm.analyse(vlm.stack(lattices), ref, mach=mach, CL=CL, cd0=cd0, options=options))
+                parts.append(vlm.analyse(vlm.stack(lattices), ref, **at))
             else:  # panel counts that change with the geometry: one at a time
-                parts += [vlm.analyse(lat, ref, mach=mach, CL=CL, cd0=cd0, options=options) for lat in lattices]
+                parts += [vlm.analyse(lat, ref, **at) for lat in lattices]
         except ValueError as exc:  # no trim, or a Mach number the lattice cannot fly
             raise AnalysisError(f"{ac.file}: {exc}") from None
     apparent = None
@@ -129,11 +131,11 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
     return _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched=geometries is not None)
 
 
-def _avl(surfaces, ref, mach, CL, cd0, options):
+def _avl(surfaces, ref, mach, CL, cd0, options, fixed=None):
     from .importers.optvl_run import AvlUnavailable, avl_analysis
 
     try:
-        return avl_analysis(surfaces, ref, mach=mach, CL=CL, cd0=cd0, options=options)[0]
+        return avl_analysis(surfaces, ref, mach=mach, CL=CL, cd0=cd0, options=options, deflections=fixed)[0]
     except AvlUnavailable as exc:
         raise UsageError(f"--method avl: {exc}") from None
 

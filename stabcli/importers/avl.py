@@ -108,11 +108,6 @@ _ROLES = {
     "aileron": (("Cl_da", "Cl"), ("Cn_da", "Cn")),
     "rudder": (("CY_dr", "CY"), ("Cl_dr", "Cl"), ("Cn_dr", "Cn")),
 }
-_ROLE_NAMES = {
-    "elevator": ("elevator", "elev", "ele"),
-    "aileron": ("aileron", "ail", "ailerons"),
-    "rudder": ("rudder", "rudd", "rud"),
-}
 _SMALL = 1e-4  # |derivative| below this is AVL's printed round-off of zero
 
 
@@ -142,8 +137,9 @@ def _standard(st: dict) -> tuple[dict, dict, list[str]]:
 
 
 def _role(name: str) -> str | None:
-    low = name.lower()
-    return next((role for role, names in _ROLE_NAMES.items() if low in names), None)
+    from ..core.vlm.stability import role
+
+    return role(name)
 
 
 def to_yaml(

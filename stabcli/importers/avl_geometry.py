@@ -313,7 +313,8 @@ _ACC = {"m/s^2": 1.0, "ft/s^2": 0.3048, "m/s2": 1.0}
 
 def parse_run(text: str, source: str = "<run>") -> list[dict]:
     """The run cases of an AVL .run file: [{"name", "line", "values": {name: value}, "units": {name: unit},
-    "lines": {name: line}}]. The "name -> name = value" constraint lines are skipped; values as written."""
+    "lines": {name: line}, "constraints": {variable: (target, value, line)}}], values as written (the
+    constraints are the "variable -> target = value" lines: ``alpha -> CL = 0.4``, ``flap -> flap = 10``)."""
     cases: list[dict] = []
     for i, raw in enumerate(text.replace("\x00", " ").splitlines()):  # AVL pads unnamed unit fields with NULs
         m = re.match(r"\s*Run case\s+(\d+)\s*:\s*(.*?)\s*$", raw)
@@ -321,7 +322,16 @@ def parse_run(text: str, source: str = "<run>") -> list[dict]:
             cases.append({"name": m.group(2), "number": int(m.group(1)), "line": i + 1, "values": {}, "units": {},
                           "lines": {}, "source": source})  # fmt: skip
             continue
-        if not cases or "->" in raw:
+        if not cases:
+            continue
+        if "->" in raw:  # a constraint: "variable -> target = value" (AVL's OPER C1 ... D1 lines)
+            m = re.match(r"\s*(\S+)\s*->\s*(.+?)\s*=\s*(\S+)", raw)
+            if m:
+                try:
+                    value = float(m.group(3).replace("D", "E"))
+                except ValueError:
+                    continue
+                cases[-1].setdefault("constraints", {})[m.group(1)] = (m.group(2).strip(), value, i + 1)
             continue
         m = re.match(r"\s*([A-Za-z][\w.'/]*)\s*=\s*(\S+)\s*(\S*)", raw)
         if m:
@@ -452,7 +462,8 @@ def write_run(*, name, speed, density, gravity, CL, cd0, mach, mass, cg, Ixx, Iy
               f" Z_cg      =  {_n(cg[2])}     Lunit", f" mass      =  {_n(mass)}     kg",
               f" Ixx       =  {_n(Ixx)}     kg-m^2", f" Iyy       =  {_n(Iyy)}     kg-m^2",
               f" Izz       =  {_n(Izz)}     kg-m^2", " Ixy       =   0.00000     kg-m^2",
-              " Iyz       =   0.00000     kg-m^2", f" Izx       =  {_n(Ixz)}     kg-m^2", ""]  # fmt: skip
+              " Iyz       =   0.00000     kg-m^2", f" Izx       =  {_n(-Ixz)}     kg-m^2", ""]  # fmt: skip
+    # AVL's run-case Izx is the tensor's x-z element, -Ixz with Ixz = integral of x z dm
     return "\n".join(lines)
 
 
@@ -492,10 +503,14 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
     if run is not None:
         notes.append(f"Flight condition: run case {run['number']} '{run['name']}' of the .run file.")
     cond = run_condition(run, source) if run is not None else {}
+    fixed = _fixed_controls(run, surfaces, notes) if run is not None else {}
     cd0 = cond.get("CDo", avl["cdp"])
+    if mass is None and run is not None:
+        mass = _run_mass(run, cond, notes)
     point = tuple(v for v in mass["cg"]) if mass else tuple(L * v for v in avl["ref"])
-    notes.append(("Moment reference: the .mass c.g." if mass else "Moment reference: AVL's Xref, Yref, Zref")
-                 + f" ({', '.join(f'{v:.6g}' for v in point)} m; x aft, y right, z up).")  # fmt: skip
+    where = "the .mass c.g." if mass and mass.get("from") != "run" else "the run case's c.g." if mass else (
+        "AVL's Xref, Yref, Zref")  # fmt: skip
+    notes.append(f"Moment reference: {where} ({', '.join(f'{v:.6g}' for v in point)} m; x aft, y right, z up).")
     f = number
     out = [*(line for text in notes for line in _comment_lines(text))]
     out += [f"name: {_q(name)}", f"source: {_q(source)}", "units: SI", "", "reference:",
@@ -511,7 +526,11 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
     if cond.get("speed", 0.0) > 0 and rho:
         mach, where = (cond["Mach"], "the run case's") if "Mach" in cond else (avl["mach"], "the .avl header's")
         out += ["flight:", f"  speed: {f(cond['speed'])}    # m/s", f"  density: {f(rho)}    # kg/m^3",
-                f"  mach: {f(mach)}    # {where} Prandtl-Glauert Mach number, as AVL flies it", ""]  # fmt: skip
+                f"  mach: {f(mach)}    # {where} Prandtl-Glauert Mach number, as AVL flies it"]  # fmt: skip
+        if fixed:
+            out += ["  controls_deg:    # the run case's settings, held in the trim"]
+            out += [f"    {_q(k)}: {f(v)}" for k, v in fixed.items()]
+        out.append("")
     else:  # AVL writes velocity 0 for a run case that never set one
         why = "velocity 0" if "speed" in cond else "no velocity" if run is not None else "no .run case"
         out += [f"# flight: ({why}, so no flight condition: add speed and density)", ""]
@@ -560,6 +579,46 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
                             f"              hinge_vector: {_yv(c.hinge)}",
                             f"              sign_duplicate: {f(c.sign_duplicate)}"]  # fmt: skip
     return "\n".join(out) + "\n"
+
+
+def _run_mass(run: dict, cond: dict, notes: list) -> dict | None:
+    """Mass, c.g. and inertias of a run case (for a file imported without its .mass), in the units AVL wrote
+    there: with no .mass file AVL has no unit names, and the numbers are taken as SI (said in ``notes``)."""
+    v = run["values"]
+    if not v.get("mass"):
+        return None
+    notes.append("Mass, c.g. and inertias: the run case's (no .mass file), taken as kg, m and kg m^2.")
+    inertia = {k: v.get(k, 0.0) for k in ("Ixx", "Iyy", "Izz")}
+    inertia["Ixz"] = -v.get("Izx", 0.0)  # AVL's Izx is the tensor's x-z element: -integral of x z dm
+    cg = tuple(v.get(k, 0.0) for k in ("X_cg", "Y_cg", "Z_cg"))
+    return {"mass": v["mass"], "cg": cg, "inertia_body": inertia, "g": cond.get("gravity"),
+            "rho": cond.get("density"), "from": "run"}  # fmt: skip
+
+
+def _fixed_controls(run: dict, surfaces, notes: list) -> dict:
+    """{control: setting [deg]} of the run case's controls held at a nonzero value (``flap -> flap = 10``); what
+    it constrains otherwise is the trim's (``elevator -> Cm pitchmom = 0``) or said in ``notes``."""
+    from ..core.vlm import role
+    from ..core.vlm.geometry import control_names
+
+    names = control_names(surfaces)
+    fixed = {}
+    for var, (target, value, line) in run.get("constraints", {}).items():
+        if var in names and target == var:
+            if value:
+                fixed[var] = value
+        elif var in names and role(var) == "elevator" and target.startswith("Cm") and value == 0:
+            continue  # the pitch trim, as stabcli's
+        elif var in names and target[:2] in ("Cl", "Cn") and value == 0:
+            continue  # roll and yaw moments trimmed to 0: the symmetric flight stabcli flies
+        elif var == "alpha" and target == "CL":
+            continue  # the lift: stabcli trims alpha for the weight's CL
+        elif var in ("beta", "pb/2V", "qc/2V", "rb/2V") and target == var and value == 0:
+            continue
+        else:
+            notes.append(f"run case line {line}: '{var} -> {target} = {value:g}' not kept (stabcli "
+                         "trims alpha for the weight's lift and the pitch control for Cm = 0)")  # fmt: skip
+    return fixed
 
 
 def _q(text: str) -> str:

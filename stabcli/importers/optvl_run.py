@@ -119,10 +119,12 @@ def _stability_coefficients(tf: dict, sd: dict, cd0: float) -> dict:
     return coeffs
 
 
-def avl_file_derivatives(path: Path, alpha: float) -> dict:
-    """AVL (OptVL) on an .avl file as it is (its own header: Mach, references, CDp; AFILE paths from its
-    folder) at body angle of attack ``alpha`` [rad], no rotation, controls at 0: stabcli's keys of the total
-    forces and stability derivatives (as ``avl_analysis``)."""
+def avl_file_analysis(path: Path, *, alpha: float | None = None, CL: float | None = None, mach=None,
+                      deflections: dict | None = None) -> Analysis:  # fmt: skip
+    """AVL (OptVL) on an .avl file as it is (its own header: references, CDp; AFILE paths from its folder): at
+    body angle of attack ``alpha`` [rad], or trimmed for ``CL`` with the pitch control for Cm = 0, at ``mach``
+    (default the header's), with ``deflections`` {control: [rad]} held; no rotation. stabcli's keys of the total
+    forces and stability derivatives, the trimmed alpha and deflections (as ``avl_analysis``)."""
     optvl = load_optvl()
     path = Path(path).resolve()
     here = os.getcwd()
@@ -130,12 +132,24 @@ def avl_file_derivatives(path: Path, alpha: float) -> dict:
         os.chdir(path.parent)  # AVL opens AFILE and BFILE paths from the current folder
         with _quiet():
             ovl = optvl.OVLSolver(geo_file=path.name)
-            ovl.set_variable("alpha", math.degrees(alpha))
+            if mach is not None:
+                ovl.set_parameter("Mach", float(mach))
+            for name, value in (deflections or {}).items():
+                ovl.set_constraint(name, None, math.degrees(value))
+            if CL is not None:
+                ovl.set_constraint("alpha", "CL", float(CL))
+                pitch = next((n for n in ovl.get_control_names() if role(n) == "elevator"), None)
+                if pitch:
+                    ovl.set_constraint(pitch, "Cm", 0.0)
+            else:
+                ovl.set_variable("alpha", math.degrees(alpha or 0.0))
             ovl.execute_run()
             sd, tf = ovl.get_stab_derivs(), ovl.get_total_forces()
+            a = math.radians(float(ovl.get_variable("alpha")))
+            defl = {k: math.radians(float(v)) for k, v in ovl.get_control_deflections().items()}
     finally:
         os.chdir(here)
-    return _stability_coefficients(tf, sd, 0.0)
+    return Analysis(a, defl, _stability_coefficients(tf, sd, 0.0), {}, None, (0.0, 0.0), Options(), 0)
 
 
 _STAB = {  # stabcli key <- OptVL get_stab_derivs key (stability axes, AVL's "standard" signs = stabcli's)
@@ -149,14 +163,15 @@ _STAB = {  # stabcli key <- OptVL get_stab_derivs key (stability axes, AVL's "st
 
 
 def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0=0.0, options=None, mass=None,
-                 title="stabcli") -> tuple[Analysis, np.ndarray | None]:  # fmt: skip
+                 title="stabcli", deflections=None) -> tuple[Analysis, np.ndarray | None]:  # fmt: skip
     """Trim and the derivative set computed by AVL (through OptVL) on ``surfaces`` (SI, geometry axes), as
     ``core.vlm.analyse`` gives them, and AVL's own eigenvalues when ``mass`` is given.
 
     mass: {"mass" [kg], "Ixx", "Iyy", "Izz", "Ixz" [kg m^2] (stabcli body axes), "speed" [m/s], "density"
     [kg/m^3], "gravity" [m/s^2]}: AVL then trims for level flight at that weight and speed (its C1 command) and
     runs its eigen-analysis (MODE, with the apparent mass of its APPGET). The moment reference is the c.g.
-    ``ref.point``. Returns (analysis, eigenvalues [1/s] or None)."""
+    ``ref.point``. ``deflections``: {control: setting [rad]} held fixed (the trim moves alpha and the pitch
+    control). Returns (analysis, eigenvalues [1/s] or None)."""
     optvl = load_optvl()
     options = options or Options()
     with tempfile.TemporaryDirectory(prefix="stabcli-avl-") as folder:
@@ -178,6 +193,8 @@ def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0
                 ovl.set_avl_fort_arr("PLOT_L", "LTRFORCE", True)  # AVL.INC keeps it with the plot flags
             names = ovl.get_control_names()
             pitch = next((n for n in names if role(n) == "elevator"), None)
+            for name, value in (deflections or {}).items():  # controls held at a setting (AVL: D1 D1 value)
+                ovl.set_constraint(name, None, math.degrees(value))
             eig = None
             if mass is not None:
                 for key, value in (("velocity", mass["speed"]), ("dens", mass["density"]), ("G", mass["gravity"])):
@@ -203,13 +220,8 @@ def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0
         get = lambda C, n=n: float(cd[f"d{C}/d{n}"]) * DEG  # noqa: E731  per degree -> per radian
         controls[n] = {"CL": get("CL"), "CD": get("CD"), "CY": get("CY"), "Cl": get("Cl'"), "Cm": get("Cm"),
                        "Cn": get("Cn'")}  # fmt: skip
-    from ..core.vlm.stability import ROLE_KEYS
+    from ..core.vlm.stability import role_derivatives
 
-    taken = set()
-    for n in names:
-        r = role(n)
-        if r and r not in taken:
-            taken.add(r)
-            coeffs.update({key: controls[n][C] for key, C in ROLE_KEYS[r]})
+    coeffs.update(role_derivatives(controls))
     x_np = ref.point[0] - ref.c * coeffs["Cm_alpha"] / coeffs["CL_alpha"]
     return Analysis(a, defl, coeffs, controls, x_np, (0.0, 0.0), options, 0), eig

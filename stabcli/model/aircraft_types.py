@@ -40,6 +40,7 @@ class Flight(NamedTuple):
     gamma0: float  # flight-path angle [rad]
     alpha_given: bool = True  # the file gives alpha_deg (else alpha0 = 0 stands for "unknown")
     mach_given: bool = False  # the file gives `mach` beside `speed`: the speed of sound is V / M (a given day)
+    controls: dict | None = None  # control variable name -> setting held fixed in the trim [rad]
 
     @property
     def dynamic_pressure(self) -> float:

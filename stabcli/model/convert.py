@@ -117,6 +117,8 @@ class _Converter:
         geometry = self.geometry(reference, flight) if "geometry" in d else None
         planform = self.planform(geometry) if geometry is not None else None
         lattice = self.lattice(reference, geometry) if "lattice" in d else None
+        if flight is not None and flight.controls:
+            self.fixed_controls(flight.controls, lattice, planform is not None)
         controls = self.controls() if "controls" in d else None
         expect = None
         if "expect" in d:
@@ -148,6 +150,26 @@ class _Converter:
             lattice=lattice,
             planform=planform,
         )
+
+    def fixed_controls(self, controls: dict, lattice, parametric: bool):
+        """`flight: controls_deg:` names controls of the lattice, and not the one that trims in pitch."""
+        import difflib
+
+        from ..core.vlm import role
+        from ..core.vlm.geometry import control_names
+
+        known = control_names(lattice.surfaces) if lattice is not None else (
+            ("elevator", "aileron", "rudder") if parametric else ())  # fmt: skip
+        for name in controls:
+            path = ("flight", "controls_deg", name)
+            if name not in known:
+                close = difflib.get_close_matches(name, known, n=1)
+                hint = f"did you mean {close[0]!r}?" if close else f"its controls: {', '.join(known) or 'none'}"
+                self.fail(path, f"no control {name!r} in the lattice" + ("" if known else " (the file has none)"),
+                          hint, key=True)  # fmt: skip
+            elif role(name) == "elevator" and name == next((n for n in known if role(n) == "elevator"), None):
+                self.fail(path, f"{name!r} is the control that trims the pitching moment: it cannot be held fixed",
+                          "leave it out: the trim finds it", key=True)  # fmt: skip
 
     def motions(self, aero) -> tuple[bool, bool]:
         """(longitudinal, lateral): which motions the file's derivative block has keys for (before checking)."""
@@ -515,6 +537,7 @@ class _Converter:
             math.radians(f.get("gamma_deg", 0.0)),
             "alpha_deg" in f,
             "mach" in f and "speed" in f,
+            {k: math.radians(v) for k, v in f["controls_deg"].items()} if f.get("controls_deg") else None,
         )
 
     def plausible_flight(self, f: dict, speed: float, density: float, atmosphere):

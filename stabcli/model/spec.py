@@ -504,6 +504,11 @@ AIRCRAFT = Section(
                     lt=90,
                 ),
                 "gamma_deg": Num("Flight-path angle (default 0); theta0 = alpha0 + gamma0", DEG, gt=-90, lt=90),
+                "controls_deg": NameMap(
+                    "Control settings held fixed in the trim, by the lattice's control names [deg] (a flap; AVL's "
+                    "run-case deflections); the pitch control is the trim's",
+                    number=Num("Deflection of the control variable", DEG, ge=-90, le=90),
+                ),
             },
         ),
         "aero": Section(
@@ -665,7 +670,9 @@ def core_schema(spec) -> dict:
         return {
             "type": "dict",
             "keys_schema": {"type": "str", "strict": True},
-            "values_schema": {"type": "str", "strict": True},
+            "values_schema": core_schema(spec.number)
+            if spec.number is not None
+            else {"type": "str", "strict": True},
         }
     if isinstance(spec, Free):
         return {"type": "dict", "keys_schema": {"type": "str"}, "values_schema": {"type": "any"}}
@@ -738,7 +745,7 @@ def json_schema(spec=None) -> dict:
     elif isinstance(spec, Names):
         out.update(type="array", items={"type": "string"}, minItems=1)
     elif isinstance(spec, NameMap):
-        out.update(type="object", additionalProperties={"type": "string"})
+        out.update(type="object", additionalProperties={"type": "number" if spec.number is not None else "string"})
     elif isinstance(spec, Vector):
         out.update(type="array", items={"type": "number"}, minItems=spec.length, maxItems=spec.length)
     elif isinstance(spec, Matrix):

@@ -93,6 +93,7 @@ class Names(NamedTuple):
 class NameMap(NamedTuple):
     desc: str
     required: bool = False
+    number: object = None  # a Num: the values are numbers of that kind (else text)
 
 
 class Free(NamedTuple):

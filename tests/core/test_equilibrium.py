@@ -377,3 +377,47 @@ def test_speed_and_mach_together_fly_the_given_mach(tmp_path):
     assert ac.estimate.coefficients["CL_alpha"] == pytest.approx(direct.coefficients["CL_alpha"], rel=1e-12)
     assert airplane.mach_at(ac, {"speed": 2 * ac.flight.speed}) == pytest.approx(0.6, rel=1e-12)
     assert airplane.flight_values(ac, {"mach": 0.15})[0] == pytest.approx(0.5 * ac.flight.speed, rel=1e-12)
+
+
+def flapped(doc):
+    """The trainer with its ailerons made a flap (both sides down together: SgnDup +1), set at 5 deg."""
+    for surface in doc["lattice"]["surfaces"]:
+        for section in surface["sections"]:
+            for c in section.get("controls", []):
+                if c["name"] == "aileron":
+                    c.update(name="flap", sign_duplicate=1.0)
+    doc["flight"]["controls_deg"] = {"flap": 5.0}
+
+
+def test_a_control_held_fixed_in_the_trim_as_avl_holds_it(avl, tmp_path):
+    """`flight: controls_deg: {flap: 5}`: the lattice trims alpha and the elevator with the flap at 5 deg, as AVL
+    does with the flap set (OptVL: D1 D1 5): alpha and elevator within 1e-7 rad, every derivative within 1e-6;
+    the flap lowers the trimmed alpha (here by 0.88 deg)."""
+    ac = sources.resolve(load_aircraft(str(written(tmp_path, "flap.yaml", flapped))))
+    plain = sources.resolve(load_aircraft(str(TRAINER)))
+    surfaces, ref, cd0, options, _ = sources.lattice_model(ac)
+    CL = ac.mass * ac.gravity / (ac.flight.dynamic_pressure * ref.S)
+    mach = float(airplane.mach_at(ac, {}))
+    theirs, _ = avl.avl_analysis(surfaces, ref, mach=mach, CL=CL, cd0=cd0, options=options,
+                                 deflections={"flap": math.radians(5.0)})  # fmt: skip
+    est = ac.estimate
+    assert est.deflections["flap"] == pytest.approx(math.radians(5.0), rel=1e-12)
+    assert est.alpha == pytest.approx(theirs.alpha, abs=1e-7)
+    assert est.deflections["elevator"] == pytest.approx(theirs.deflections["elevator"], abs=1e-7)
+    for k, v in est.coefficients.items():
+        if k in theirs.coefficients and k != "CD":
+            assert v == pytest.approx(theirs.coefficients[k], rel=1e-6, abs=1e-7), k
+    assert plain.estimate.alpha - est.alpha > math.radians(0.5)
+    # and a sweep point flies with the flap set too: the file at its own speed, swept
+    p = airplane.point(ac, {"speed": ac.flight.speed})
+    assert p.trim["alpha_body"] == pytest.approx(est.alpha, rel=1e-9)
+
+
+def test_a_fixed_control_must_be_one_of_the_lattice_and_not_the_trim(tmp_path):
+    from stabcli.errors import InputError
+
+    for controls, phrase in (({"flpa": 5.0}, "no control 'flpa'"), ({"elevator": 2.0}, "trims the pitching")):
+        path = written(tmp_path, "bad.yaml", lambda doc, c=controls: doc["flight"].update(controls_deg=c))
+        with pytest.raises(InputError) as exc:
+            load_aircraft(str(path))
+        assert phrase in str(exc.value)

@@ -2,7 +2,7 @@
 
 Each is imported (`stabcli import avl`, with its .mass and .run where they exist) and its lattice analysed at
 alpha = 3 deg at the file's own Mach number and moment reference (Xref), against AVL 3.52 itself (OptVL) run on the
-original file (``optvl_run.avl_file_derivatives``). Expected: AVL's numbers, computed in the test; tolerance the
+original file (``optvl_run.avl_file_analysis``). Expected: AVL's numbers, computed in the test; tolerance the
 issue's 1 % (0.002 absolute for small ones); measured 1e-8 where stabcli models everything in the file.
 
 What stabcli does not model is said, not silently dropped: BODY (AVL's slender-body source and doublet lines) in
@@ -70,7 +70,68 @@ def test_every_avl_example_gives_avls_derivatives(avl, name, tmp_path):
     alpha = math.radians(3.0)
     ours = vlm.scalar(vlm.analyse(vlm.build_lattice(lm.surfaces), ref, mach=head["mach"], alpha=alpha,
                                   cd0=lm.cd0, options=lm.options)).coefficients  # fmt: skip
-    theirs = avl.avl_file_derivatives(RUNS / f"{name}.avl", alpha)
+    theirs = avl.avl_file_analysis(RUNS / f"{name}.avl", alpha=alpha).coefficients
     keys = LONGITUDINAL + (() if head["iysym"] == 1 else LATERAL)
     bad = {k: (ours[k], theirs[k]) for k in keys if abs(ours[k] - theirs[k]) > max(0.01 * abs(theirs[k]), 0.002)}
     assert not bad, bad
+
+
+FLAP_RUN = """
+ ---------------------------------------------
+ Run case  1:  approach, flaps 10, Mach 0.55 at 80 m/s (a speed of sound of 145 m/s: no standard day)
+
+ alpha        ->  CL          =  0.162000
+ beta         ->  beta        =   0.00000
+ pb/2V        ->  pb/2V       =   0.00000
+ qc/2V        ->  qc/2V       =   0.00000
+ rb/2V        ->  rb/2V       =   0.00000
+ flap         ->  flap        =   10.0000
+ aileron      ->  Cl roll mom =   0.00000
+ elevator     ->  Cm pitchmom =   0.00000
+ rudder       ->  Cn yaw  mom =   0.00000
+
+ alpha     =   0.00000     deg
+ CL        =  0.162000
+ CDo       =  0.020000
+ Mach      =   0.55000
+ velocity  =   80.0000     Lunit/Tunit
+ density   =   0.90000     Munit/Lunit^3
+ grav.acc. =   9.81000     Lunit/Tunit^2
+ X_cg      =   60.0000     Lunit
+ Y_cg      =   0.00000     Lunit
+ Z_cg      =   0.00000     Lunit
+ mass      =   60000.0     Munit
+ Ixx       =   1.0E7       Munit-Lunit^2
+ Iyy       =   2.0E7       Munit-Lunit^2
+ Izz       =   2.8E7       Munit-Lunit^2
+ Izx       =  -1.0E5       Munit-Lunit^2
+"""
+
+
+def test_a_flapped_run_case_of_the_b737_at_a_given_mach_is_avls(avl, tmp_path):
+    """AVL's b737.avl with a run case written as AVL writes one without a .mass file (units Lunit/Tunit, mass
+    and inertias in the case): flap 10 deg held, Mach 0.55 at 80 m/s (a non-standard day), c.g. at x = 60. The
+    import keeps the Mach, the flap, the c.g. and the mass; `trim` gives the alpha and elevator of AVL (OptVL, on
+    the original file, at that Mach and lift with the flap set) within 1e-6 deg, and every derivative agrees within
+    1e-6 (the issue: OptVL's alpha, elevator and derivatives)."""
+    import json
+
+    run_file = tmp_path / "approach.run"
+    run_file.write_text(FLAP_RUN, encoding="utf-8")
+    out = tmp_path / "b737.yaml"
+    r = run("import", "avl", str(RUNS / "b737.avl"), "--run", str(run_file), "-o", str(out))
+    assert r.exit_code == 0, r.stderr
+    from stabcli import sources
+
+    ac = sources.resolve(load_aircraft(str(out)))
+    assert (ac.flight.mach, ac.flight.controls, ac.mass) == (0.55, {"flap": math.radians(10.0)}, 60000.0)
+    assert ac.inertia.Ixz == 1.0e5  # AVL's Izx is the tensor element, -Ixz
+    doc = json.loads(run("trim", str(out), "-f", "json").stdout)
+    assert sources.lattice_model(ac)[1].point == (60.0, 0.0, 0.0)  # the run case's c.g., AVL's Xref here
+    theirs = avl.avl_file_analysis(RUNS / "b737.avl", CL=doc["CL"], mach=0.55,
+                                   deflections={"flap": math.radians(10.0)})  # fmt: skip
+    assert math.degrees(doc["alpha_body"]) == pytest.approx(math.degrees(theirs.alpha), abs=1e-6)
+    assert math.degrees(doc["elevator"]) == pytest.approx(math.degrees(theirs.deflections["elevator"]), abs=1e-6)
+    for k, v in ac.estimate.coefficients.items():
+        if k in theirs.coefficients and k != "CD":
+            assert v == pytest.approx(theirs.coefficients[k], rel=1e-6, abs=1e-7), k

@@ -22,12 +22,15 @@ import numpy as np
 from .geometry import Lattice
 from .solver import Options, Solution, apparent_mass, loads, solve, trefftz_drag
 
-# control roles by name (any case), as stabcli's importers map AVL's control names
+# control roles by name (any case): pitch, roll and yaw by the names designers give them; a mixed control (an
+# elevon, a ruddervator, a taileron) has two roles, each taken by the first control that has it
 ROLE_NAMES = {
-    "elevator": ("elevator", "elev", "ele", "pitch"),
-    "aileron": ("aileron", "ail", "ailerons", "roll"),
-    "rudder": ("rudder", "rudd", "rud", "yaw"),
-}
+    "elevator": ("elevator", "elevators", "elev", "ele", "pitch", "stab", "stabilator", "stabilizer", "stabiliser",
+                 "elevon", "elevons", "taileron", "tailerons", "ruddervator", "ruddervators", "canard", "flevon"),
+    "aileron": ("aileron", "ailerons", "ail", "roll", "flaperon", "flaperons", "elevon", "elevons", "taileron",
+                "tailerons", "spoileron", "flevon"),
+    "rudder": ("rudder", "rudd", "rud", "yaw", "ruddervator", "ruddervators"),
+}  # fmt: skip
 ROLE_KEYS = {  # role -> (stabcli key, coefficient)
     "elevator": (("CL_de", "CL"), ("CD_de", "CD"), ("Cm_de", "Cm")),
     "aileron": (("Cl_da", "Cl"), ("Cn_da", "Cn")),
@@ -37,10 +40,27 @@ COEFFS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
 STATES = ("alpha", "beta", "p", "q", "r")  # p, q, r: stability-axis rates, normalised
 
 
-def role(name: str) -> str | None:
-    """'elevator', 'aileron', 'rudder' or None for a control variable's name."""
+def roles(name: str) -> tuple[str, ...]:
+    """The roles ('elevator', 'aileron', 'rudder') of a control variable's name: none, one, or two."""
     low = name.lower()
-    return next((r for r, names in ROLE_NAMES.items() if low in names), None)
+    return tuple(r for r, names in ROLE_NAMES.items() if low in names)
+
+
+def role(name: str) -> str | None:
+    """The first role of a control variable's name (pitch before roll before yaw), or None."""
+    return next(iter(roles(name)), None)
+
+
+def role_derivatives(controls: dict) -> dict:
+    """stabcli's control-derivative keys (CL_de, Cl_da, Cn_dr, ...) of {control: {CL, CD, CY, Cl, Cm, Cn}}: each
+    role's from the first control that has it (a mixed control gives both of its roles' sets)."""
+    out, taken = {}, set()
+    for name, c in controls.items():
+        for r in roles(name):
+            if r not in taken:
+                taken.add(r)
+                out.update({key: c[C] for key, C in ROLE_KEYS[r]})
+    return out
 
 
 class Reference(NamedTuple):
@@ -190,14 +210,7 @@ def analyse(
         for j, x in enumerate(STATES):
             out[f"{C}_{x}"] = jac[..., i, j]
     ctrl = {n: {C: jac[..., i, 5 + k] for i, C in enumerate(COEFFS)} for k, n in enumerate(names)}
-    taken = set()
-    for n in names:
-        r = role(n)
-        if r is None or r in taken:
-            continue
-        taken.add(r)
-        for key, C in ROLE_KEYS[r]:
-            out[key] = ctrl[n][C]
+    out.update(role_derivatives(ctrl))
     x_np = sol.ref[..., 0] - ref.c * out["Cm_alpha"] / out["CL_alpha"]
     defl = {n: delta[..., k] for k, n in enumerate(names)}
     return Analysis(a, defl, out, ctrl, x_np, residual, options, lat.size)
