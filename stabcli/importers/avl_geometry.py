@@ -5,9 +5,10 @@ the header (title, Mach, iYsym iZsym Zsym, Sref Cref Bref, Xref Yref Zref, optio
 SURFACE, COMPONENT/INDEX, YDUPLICATE, SCALE, TRANSLATE, ANGLE, NOWAKE, NOALBE, NOLOAD, CDCL, SECTION, NACA,
 AIRFOIL, AFILE (a path relative to the .avl file), CLAF, CONTROL, DESIGN, CORE and BODY (with BFILE). Lines
 starting with '#' or '!' are comments and '!' ends a line, as in AVL's RDLINE; a keyword is recognised by its
-first four letters. A keyword stabcli cannot model is refused with its line, never skipped: iZsym (ground
-effect), NOALBE, NOLOAD, DESIGN with a nonzero weight. A BODY is read and reported as left out (stabcli's
-lattice has no bodies; the fuselage's pitching moment needs the `geometry.fuselage` Gilruth term instead).
+first four letters. What stabcli cannot model is refused with its line, never skipped: iZsym (ground effect),
+inline AIRFOIL coordinates, a partial chord range of an airfoil. A BODY is read and reported as left out
+(stabcli's lattice has no bodies; the fuselage's pitching moment needs the `geometry.fuselage` Gilruth term).
+docs/vlm.md lists every keyword and run-case field and what becomes of it.
 
 Units: an .avl file is in AVL's length unit Lunit, known only from the .mass file; lengths are converted to metres
 with it (1 m without a .mass file, said so in the output).
@@ -129,7 +130,7 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
                     "n_span": int(c[2]) if len(c) > 2 and c[2] > 0 else None,
                     "s_space": c[3] if len(c) > 3 else 1.0, "sections": [], "y_duplicate": None,
                     "component": None, "wake": True, "scale": (1.0, 1.0, 1.0), "translate": (0.0, 0.0, 0.0),
-                    "angle": 0.0, "cdcl": None}  # fmt: skip
+                    "angle": 0.0, "cdcl": None, "alpha_beta": True, "load": True}  # fmt: skip
             if surf["n_chord"] < 1:
                 raise AvlError("Nchord must be at least 1", m2, source)
             continue
@@ -162,9 +163,10 @@ def parse_avl(text: str, source: str = "<avl>", folder: str | None = None) -> di
             surf["angle"] = math.radians(_nums(vals, 1, "ANGLE", m, source)[0])
         elif key == "NOWA":
             surf["wake"] = False
-        elif key in ("NOAL", "NOLO"):
-            what = "NOALBE (surface unaffected by alpha, beta)" if key == "NOAL" else "NOLOAD (forces not counted)"
-            raise AvlError(f"{what} is not modelled by stabcli's lattice", n, source)
+        elif key == "NOAL":
+            surf["alpha_beta"] = False
+        elif key == "NOLO":
+            surf["load"] = False
         elif key == "CDCL":
             m, vals = arg("CL1 CD1 CL2 CD2 CL3 CD3")
             polar = tuple(_nums(vals, 6, "CDCL", m, source))
@@ -290,7 +292,7 @@ def _section(d: dict) -> Section:
 def _surface(d: dict) -> Surface:
     return Surface(d["name"], tuple(d["sections"]), d["n_chord"], d["c_space"], d["n_span"], d["s_space"],
                    d["y_duplicate"], d["component"], d["wake"], d["scale"], d["translate"], d["angle"],
-                   d["cdcl"])  # fmt: skip
+                   d["cdcl"], d["alpha_beta"], d["load"])  # fmt: skip
 
 
 def in_metres(surfaces, L: float):
@@ -399,6 +401,10 @@ def write_avl(title: str, surfaces, *, S: float, c: float, b: float, ref, mach: 
             out += ["ANGLE", _n(math.degrees(s.angle))]
         if not s.wake:
             out += ["NOWAKE"]
+        if not s.alpha_beta:
+            out += ["NOALBE"]
+        if not s.load:
+            out += ["NOLOAD"]
         if s.cdcl is not None:
             out += ["CDCL", " ".join(_n(v) for v in s.cdcl)]
         for sec in s.sections:
@@ -554,6 +560,10 @@ def to_yaml(avl: dict, mass: dict | None, run: dict | None, *, name: str, source
             out.append(f"      angle_deg: {f(math.degrees(s.angle))}")
         if not s.wake:
             out.append("      wake: false")
+        if not s.alpha_beta:
+            out.append("      alpha_beta: false    # AVL NOALBE")
+        if not s.load:
+            out.append("      load: false    # AVL NOLOAD")
         out.append("      sections:")
         for sec in s.sections:
             out.append(f"        - le: {_yv(sec.le)}")

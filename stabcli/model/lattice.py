@@ -130,6 +130,8 @@ def lattice(conv, reference, geometry):
                 su.get("translate", (0.0, 0.0, 0.0)),
                 math.radians(su.get("angle_deg", 0.0)),
                 su.get("cdcl"),
+                su.get("alpha_beta", True),
+                su.get("load", True),
             )
         )
     if len(conv.problems) > start:

@@ -413,6 +413,11 @@ LATTICE = Section(
                         "Component index (AVL COMPONENT/INDEX): cores act between components", ge=0, lt=1e6
                     ),
                     "wake": Flag("The surface sheds a wake (default true; false: AVL NOWAKE)"),
+                    "alpha_beta": Flag(
+                        "Its control points see the freestream and the rotation (default true; "
+                        "false: AVL NOALBE, e.g. a fuselage's flat-plate model)"
+                    ),
+                    "load": Flag("Its forces count in the totals (default true; false: AVL NOLOAD)"),
                     "scale": Vector("Scale factors of x, y, z (AVL SCALE)"),
                     "translate": Vector("Offset added to every section (AVL TRANSLATE)", LENGTH),
                     "angle_deg": Num("Incidence added to every section (AVL ANGLE)", DEG, gt=-45, lt=45),

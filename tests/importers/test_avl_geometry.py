@@ -43,7 +43,6 @@ def test_trainer_surfaces_sections_and_controls_are_read():
 @pytest.mark.parametrize(
     ("text", "line", "phrase"),
     [
-        ("NOLOAD\n", 13, "NOLOAD"),
         ("SECTION\n0 1 0 0.2\n", 12, "expected 5 number(s), found 4"),
         ("SECTION\n0 1 0 0.2 zero\n", 12, "'zero' is not a number"),
         ("NACA\n23012\n", 14, "4-digit"),
@@ -161,8 +160,9 @@ def test_parametric_geometry_exports_its_lattice(tmp_path):
     assert back["sref"] == 511.0 and back["ref"] == (34.199, 0.0, 0.0)
 
 
-def test_import_refuses_a_bad_keyword_with_file_and_line(tmp_path):
+def test_import_refuses_what_cannot_be_modelled_with_file_and_line(tmp_path):
     bad = tmp_path / "bad.avl"
-    bad.write_text("t\n0.0\n0 0 0\n1 0.2 4\n0 0 0\nSURFACE\nW\n4 1.0 8 1.0\nNOLOAD\n", encoding="utf-8")
+    bad.write_text("t\n0.0\n0 0 0\n1 0.2 4\n0 0 0\nSURFACE\nW\n4 1.0 8 1.0\nSECTION\n0 0 0 1 0\nNACA\n"
+                   "2412 0.2 0.8\n", encoding="utf-8")  # fmt: skip
     r = run("import", "avl", str(bad))
-    assert r.exit_code == 2 and r.stdout == "" and f"{bad}:9:" in r.stderr and "NOLOAD" in r.stderr
+    assert r.exit_code == 2 and r.stdout == "" and f"{bad}:12:" in r.stderr and "NACA" in r.stderr

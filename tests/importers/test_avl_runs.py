@@ -6,8 +6,8 @@ original file (``optvl_run.avl_file_analysis``). Expected: AVL's numbers, comput
 issue's 1 % (0.002 absolute for small ones); measured 1e-8 where stabcli models everything in the file.
 
 What stabcli does not model is said, not silently dropped: BODY (AVL's slender-body source and doublet lines) in
-bd, bd2, sub, supra, supraf (supraf has no surface at all and is refused); NOALBE and NOLOAD surfaces in d81t and
-ttest (refused at their line); CDCL section polars in testcd (read, no viscous drag or moments). Files with
+bd, bd2, sub, supra, supraf (supraf has no surface at all and is refused); CDCL section polars in testcd (read,
+no viscous drag or moments). NOALBE and NOLOAD surfaces (d81t, ttest) are modelled as AVL does. Files with
 iYsym = 1 (AVL's image about y = 0) become full-span (`y_duplicate`); AVL's image gives the symmetric flow only, so
 for them only the longitudinal derivatives are compared.
 """
@@ -26,7 +26,7 @@ from stabcli.model.aircraft import load_aircraft
 
 RUNS = Path(__file__).resolve().parents[1] / "data" / "avl-runs"
 FILES = sorted(p.stem for p in RUNS.glob("*.avl"))
-REFUSED = {"d81t": "NOALBE", "ttest": "NOALBE", "supraf": "no SURFACE"}
+REFUSED = {"supraf": "no SURFACE"}
 NOT_MODELLED = {"bd": "BODY", "bd2": "BODY", "sub": "BODY", "supra": "BODY", "testcd": "CDCL"}
 LONGITUDINAL = ("CL", "CL_alpha", "Cm_alpha", "CL_q", "Cm_q")
 LATERAL = ("CY_beta", "Cl_beta", "Cn_beta", "CY_p", "Cl_p", "Cn_p", "CY_r", "Cl_r", "Cn_r")

@@ -75,6 +75,8 @@ class Surface(NamedTuple):
     translate: tuple[float, float, float] = (0.0, 0.0, 0.0)  # AVL TRANSLATE [m]
     angle: float = 0.0  # AVL ANGLE: incidence added to every section [rad]
     cdcl: tuple[float, ...] | None = None
+    alpha_beta: bool = True  # False: AVL NOALBE (its control points do not see the freestream or the rotation)
+    load: bool = True  # False: AVL NOLOAD (its forces are left out of the totals)
 
 
 class Lattice(NamedTuple):
@@ -90,6 +92,8 @@ class Lattice(NamedTuple):
     component: np.ndarray  # (N,) component index (vortex cores act between different components)
     strip: np.ndarray  # (N,) strip index 0..J-1
     kutta: np.ndarray  # (N,) True: flow tangency row; False: a NOWAKE trailing-edge row (sum of strip = 0)
+    albe: np.ndarray  # (N,) the control point sees the freestream and the rotation (False: AVL NOALBE)
+    load: np.ndarray  # (N,) the vortex's force counts in the totals (False: AVL NOLOAD)
     strip_le: np.ndarray  # (J, 3) strip leading edge at its centre
     strip_le1: np.ndarray  # (J, 3)
     strip_le2: np.ndarray  # (J, 3)
@@ -384,6 +388,8 @@ def _add_strip(cols, st, surface: Surface, image: bool, comp, K: int, j: int, is
     cols["component"] += [comp] * n
     cols["strip"] += [j] * n
     cols["kutta"] += [True] * (n - 1) + [surface.wake]
+    cols["albe"] += [surface.alpha_beta] * n
+    cols["load"] += [surface.load] * n
     for key, value in (("strip_le", le), ("strip_le1", le1), ("strip_le2", le2), ("strip_chord", c),
                        ("strip_chord1", c1), ("strip_chord2", c2), ("strip_width", st["w"]), ("strip_normal", es),
                        ("strip_wake", surface.wake), ("strip_cdcl", st["cdcl"]),

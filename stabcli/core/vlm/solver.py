@@ -158,6 +158,11 @@ def solve(lat: Lattice, mach: float, ref, options: Options | None = None) -> Sol
                             cross(r[..., :, None, :], np.eye(3)[:, :]) ], axis=-2)  # fmt: skip
     rhs = -np.einsum("...ikc,...ic->...ik", units, lat.normal)  # (..., N, 6)
     rhs_d = -np.einsum("...ikc,...icq->...ikq", units, lat.dnormal).reshape(*rhs.shape[:-1], 6 * K)
+    # a NOALBE surface's control points see neither the freestream nor the rotation (AVL GUCALC, GDCALC: LVALBE)
+    blind = ~lat.albe
+    if np.any(blind):
+        rhs = np.where(blind[..., :, None], 0.0, rhs)
+        rhs_d = np.where(blind[..., :, None], 0.0, rhs_d)
     # a NOWAKE trailing-edge row: the strip's circulations sum to zero (AVL build_AIC)
     off = ~lat.kutta
     if np.any(off):
@@ -296,6 +301,8 @@ def loads(sol: Solution, u, delta, T=None):
         dv = dv.reshape(*dv.shape[:-3], 3 * N, 6 + K) @ T
         dv = dv.reshape(*dv.shape[:-2], N, 3, T.shape[-1])
     g = lat.rv2 - lat.rv1
+    if not np.all(lat.load):  # a NOLOAD surface's forces are left out of the totals (AVL: LFLOAD)
+        g = g * lat.load[..., None]
     f = 2 * gam[..., None] * cross(v, g)  # (..., N, 3)
     df = 2 * dgam[..., None, :] * cross(v, g)[..., None] + 2 * gam[..., None, None] * cross(dv, g[..., None], -2)
     arm = lat.rv - sol.ref[..., None, :]
@@ -321,7 +328,7 @@ def _trailing_leg_loads(sol: Solution, u, gam, dgam, T=None):
         p = end.copy()
         p[..., 0] = 0.5 * (end[..., 0] + xte)
         g = np.zeros_like(end)
-        g[..., 0] = sign * (end[..., 0] - xte)
+        g[..., 0] = sign * (end[..., 0] - xte) * lat.load
         E = _state_fields(sol, p)
         v = np.einsum("...nck,...k->...nc", E, u)
         f = 2 * gam[..., None] * cross(v, g)
@@ -370,7 +377,8 @@ def trefftz_drag(sol: Solution, gam):
         return np.stack([-dd[..., 1], dd[..., 0]], -1) / (2 * math.pi * r2[..., None])
 
     vel = np.einsum("...ijc,...j->...ic", v2d(e2) - v2d(e1), gs)
-    return -(gs * ds * (n * vel).sum(-1)).sum(-1)
+    counted = gs * np.take_along_axis(lat.load, last, -1)  # a NOLOAD surface's strips are not summed (TPFORC)
+    return -(counted * ds * (n * vel).sum(-1)).sum(-1)
 
 
 def apparent_mass(lat: Lattice):
