@@ -3,6 +3,7 @@ estimate beside it."""
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 from .airplane import airframe
@@ -18,14 +19,25 @@ class Row(NamedTuple):
     lattice: float | None  # the lattice's estimate beside it, where the file has a geometry
 
 
-def derivative_rows(ac: Aircraft, method: str = "vlm") -> tuple[list[Row], Estimate | None]:
+def derivative_rows(
+    ac: Aircraft, method: str = "vlm", at: dict | None = None
+) -> tuple[list[Row], Estimate | None]:
     """Every stability-axis coefficient derivative and control derivative the analysis uses, with its source,
-    and the lattice's estimate beside it where the file has a geometry (``method``: 'vlm' or 'avl')."""
-    est = ac.estimate if ac.estimate is not None and ac.estimate.method == method else None
-    if est is None and has_lattice(ac) and ac.flight is not None and ac.mass is not None:
-        est = estimate(ac, method=method)
+    and the lattice's estimate beside it where the file has a geometry (``method``: 'vlm' or 'avl'); ``at``
+    ({"alpha" [rad] | "CL", "mach"}): the lattice's at that state of the geometry alone (``sources.estimate``),
+    which needs no mass or flight, beside what the analysis uses (where the file has what it needs)."""
+    if at and not has_lattice(ac):
+        raise AnalysisError(f"{ac.file}: --alpha and --cl are states of a geometry: the file has no `lattice` or "
+                            "parametric `geometry`")  # fmt: skip
+    est = ac.estimate if ac.estimate is not None and ac.estimate.method == method and not at else None
+    if est is None and has_lattice(ac) and (at or (ac.flight is not None and ac.mass is not None)):
+        est = estimate(ac, method=method, at=at)
     used, source = {}, {}
-    if ac.estimate is not None:  # the derivatives are the lattice's (the built-in one's: what the analysis uses)
+    if ac.estimate is None and ac.aero is None and at:  # a geometry alone: the lattice's numbers only
+        what = f"alpha {math.degrees(at['alpha']):g} deg" if at.get("alpha") is not None else f"CL {at['CL']:g}"
+        source = dict.fromkeys([*est.coefficients, *est.controls], f"the lattice at {what}; no mass or flight: "
+                               "nothing analysed")  # fmt: skip
+    elif ac.estimate is not None:  # the derivatives are the lattice's (the built-in one's: what the analysis uses)
         own = ac.estimate
         used, source = {**own.coefficients, **own.controls}, dict(own.sources)
     elif ac.aero is not None:
@@ -41,6 +53,9 @@ def derivative_rows(ac: Aircraft, method: str = "vlm") -> tuple[list[Row], Estim
                                 "`reference:` and `mass: inertia:`")  # fmt: skip
         for k, v in (ac.controls.derivatives if ac.controls else {}).items():
             used[k], source[k] = v, "given (controls)"
+    elif has_lattice(ac):
+        raise AnalysisError(f"{ac.file}: its lattice's derivatives at the file's condition need `mass` and "
+                            "`flight`; or give --alpha or --cl for a state of the geometry alone")  # fmt: skip
     else:
         raise AnalysisError(f"{ac.file}: has no derivatives and no geometry to estimate them from")
     lattice = {**est.coefficients, **est.controls} if est is not None else {}

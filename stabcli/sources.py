@@ -85,10 +85,14 @@ def lattice_model(ac: Aircraft, geometry=None):
     return surfaces, ref, cd0, options, tuple(notes)
 
 
-def _condition(ac: Aircraft, S: float) -> tuple[float, float]:
-    """(CL that trims the file's condition, Mach number) for the lattice."""
+def _condition(ac: Aircraft, S: float, at: dict | None = None) -> tuple[float | None, float]:
+    """(CL that trims the file's condition, Mach number) for the lattice; ``at`` {alpha [rad] or CL, and mach}:
+    that state instead (CL None for a given alpha), needing no mass or flight."""
     from .model.aircraft_types import flight_mach
 
+    if at:
+        mach = at.get("mach")
+        return at.get("CL"), mach if mach is not None else flight_mach(ac.flight)[0]
     if ac.flight is None or ac.mass is None:
         raise AnalysisError(
             f"{ac.file}: the lattice is trimmed at the file's condition: it needs `flight` and `mass`"
@@ -97,10 +101,12 @@ def _condition(ac: Aircraft, S: float) -> tuple[float, float]:
     return ac.mass * ac.gravity * math.cos(f.gamma0) / (f.dynamic_pressure * S), flight_mach(f)[0]
 
 
-def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
+def estimate(ac: Aircraft, geometries=None, method: str = "vlm", at: dict | None = None) -> Estimate:
     """The lattice's derivatives at the file's condition. ``geometries``: a list of (core.static.Configuration,
     vlm.parametric.Planform) (a geometry sweep) for a batch, solved BATCH at a time; else the file's own.
-    ``method`` 'avl' runs AVL itself through OptVL (the `avl` extra) on the same surfaces."""
+    ``method`` 'avl' runs AVL itself through OptVL (the `avl` extra) on the same surfaces. ``at``: {"alpha"
+    [rad] | "CL", "mach"} a state of the geometry alone, as AVL's ST output (at a CL the pitch control trims
+    Cm = 0; at an alpha the controls stay at their settings), no mass or flight needed."""
     from .core import vlm
 
     if not has_lattice(ac):
@@ -110,32 +116,34 @@ def estimate(ac: Aircraft, geometries=None, method: str = "vlm") -> Estimate:
     for start in range(0, len(cfgs), BATCH):
         models = [lattice_model(ac, cfg) for cfg in cfgs[start : start + BATCH]]
         _, ref, cd0, options, notes = models[0]
-        CL, mach = _condition(ac, ref.S)
-        fixed = ac.flight.controls
+        CL, mach = _condition(ac, ref.S, at)
+        fixed = ac.flight.controls if ac.flight is not None else None
+        alpha = at.get("alpha") if at else None
         if method == "avl":
-            parts += [_avl(s, r, mach, CL, cd0, o, fixed) for s, r, _, o, _ in models]
+            parts += [_avl(s, r, mach, CL, cd0, o, fixed, alpha) for s, r, _, o, _ in models]
             continue
         lattices = [vlm.build_lattice(m[0]) for m in models]
-        at = dict(mach=mach, CL=CL, cd0=cd0, options=options, deflections=fixed)
+        state = dict(mach=mach, CL=CL, alpha=alpha, cd0=cd0, options=options, deflections=fixed)
         try:
             if len({lat.rc.shape for lat in lattices}) == 1:
-                parts.append(vlm.analyse(vlm.stack(lattices), ref, **at))
+                parts.append(vlm.analyse(vlm.stack(lattices), ref, **state))
             else:  # panel counts that change with the geometry: one at a time
-                parts += [vlm.analyse(lat, ref, **at) for lat in lattices]
+                parts += [vlm.analyse(lat, ref, **state) for lat in lattices]
         except ValueError as exc:  # no trim, or a Mach number the lattice cannot fly
             raise AnalysisError(f"{ac.file}: {exc}") from None
     apparent = None
-    if options.apparent_mass and geometries is None:  # the file's own lattice: its air's apparent mass, in the
+    if options.apparent_mass and geometries is None and ac.flight is not None:  # its air's apparent mass, in the
         lat = lattices[0] if method != "avl" else vlm.build_lattice(models[0][0])  # stability axes of its trim
         apparent = vlm.apparent_mass_terms(lat, ac.flight.density, float(np.ravel(parts[0].alpha)[0]))
     return _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched=geometries is not None)
 
 
-def _avl(surfaces, ref, mach, CL, cd0, options, fixed=None):
+def _avl(surfaces, ref, mach, CL, cd0, options, fixed=None, alpha=None):
     from .importers.optvl_run import AvlUnavailable, avl_analysis
 
     try:
-        return avl_analysis(surfaces, ref, mach=mach, CL=CL, cd0=cd0, options=options, deflections=fixed)[0]
+        return avl_analysis(surfaces, ref, mach=mach, CL=CL, alpha=alpha, cd0=cd0, options=options,
+                            deflections=fixed)[0]  # fmt: skip
     except AvlUnavailable as exc:
         raise UsageError(f"--method avl: {exc}") from None
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import sys
 from enum import StrEnum
 from pathlib import Path
@@ -24,6 +23,7 @@ from .common import (
     _load_all,
     _picture,
     _progress_bar,
+    _quantity,
     _refuse_existing,
     _show,
     _write_output,
@@ -104,29 +104,6 @@ def linear(
         LinearFormat.table: lambda: linear_markdown(models) + "\n",  # a table into a file: Markdown
     }[format]()
     _input_errors(_write_output, text, output, force, outcome=NOT_WRITTEN)
-
-
-def _quantity(text: str, what: str, kind: str) -> float:
-    """'2deg', '5deg/s', '-3 ft/s', '1s' -> SI, for a quantity of ``kind`` ('angle', 'rate', 'velocity', 'time').
-    Angles and rates need their unit (a bare 2 would be 2 rad = 114.6 deg); a bare velocity is m/s, a time s."""
-    import re
-
-    from ..model.states import UNITS
-
-    units = {**UNITS, "time": {"s": 1.0}}[kind]
-    m = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([a-z/]*)\s*", text)
-    if m and m.group(2) == "" and kind in ("angle", "rate"):
-        x, unit = float(m.group(1)), "rad" if kind == "angle" else "rad/s"
-        raise typer.BadParameter(
-            f"{text!r}: {'an angle' if kind == 'angle' else 'a rate'} needs its unit, e.g. "
-            f"{m.group(1)}{'deg' if kind == 'angle' else 'deg/s'} "
-            f"(a bare number would be {x:g} {unit} = {math.degrees(x):.4g} {unit.replace('rad', 'deg')})",
-            param_hint=what,
-        )
-    if not m or m.group(2) not in {**units, "": 1.0}:
-        raise typer.BadParameter(f"{text!r}: expected a number with a unit of {kind} ({', '.join(units)})",
-                                 param_hint=what)  # fmt: skip
-    return float(m.group(1)) * units.get(m.group(2), 1.0)
 
 
 def _input(text: str):

@@ -18,6 +18,7 @@ from .common import (
     _analyse,
     _emit,
     _load_all,
+    _quantity,
     _show,
     app,
 )
@@ -77,10 +78,18 @@ def derivatives(
                                            "lattice, or AVL itself (the `avl` extra, GPL).")] = Method.vlm,
     format: Annotated[DerivativesFormat, typer.Option("--format", "-f", help="Output format; yaml: an `aero:` "
                                                       "block to paste into the file.")] = DerivativesFormat.table,
+    alpha: Annotated[str | None, typer.Option("--alpha", help="The lattice at this angle of attack (e.g. 3deg), "
+                                              "controls at their settings: AVL's ST output; no mass or flight "
+                                              "needed.")] = None,
+    cl: Annotated[float | None, typer.Option("--cl", help="The lattice trimmed at this CL (alpha, and the pitch "
+                                             "control for Cm = 0); no mass or flight needed.")] = None,
+    mach: Annotated[float | None, typer.Option("--mach", help="Mach number for --alpha or --cl (default the "
+                                               "file's, else 0).", min=0, max=0.99)] = None,
     json_array: ArrayOption = False,
 ):  # fmt: skip
     """Every stability derivative the analysis uses, where it comes from (the file, the vortex lattice, the
-    fuselage and downwash-lag build-up), and the lattice's estimate beside it."""
+    fuselage and downwash-lag build-up), and the lattice's estimate beside it (with --alpha or --cl, at that
+    state of the geometry)."""
     from ..inventory import derivative_rows
     from ..report.common import to_json
     from ..report.derivatives import (
@@ -91,8 +100,15 @@ def derivatives(
         derivatives_yaml,
     )
 
+    if alpha is not None and cl is not None:
+        raise typer.BadParameter("give --alpha or --cl, not both", param_hint="--alpha/--cl")
+    at = None
+    if alpha is not None or cl is not None:
+        at = {"alpha": _quantity(alpha, "--alpha", "angle") if alpha is not None else None, "CL": cl, "mach": mach}
+    elif mach is not None:
+        raise typer.BadParameter("--mach goes with --alpha or --cl", param_hint="--mach")
     aircraft = _load_all(files)
-    results = [(ac, *_analyse(derivative_rows, ac, method.value)) for ac in aircraft]
+    results = [(ac, *_analyse(derivative_rows, ac, method.value, at)) for ac in aircraft]
     if format is DerivativesFormat.yaml:
         sys.stdout.write("\n".join(derivatives_yaml(ac, rows, est) for ac, rows, est in results))
     elif format is DerivativesFormat.json:

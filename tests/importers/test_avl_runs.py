@@ -135,3 +135,25 @@ def test_a_flapped_run_case_of_the_b737_at_a_given_mach_is_avls(avl, tmp_path):
     for k, v in ac.estimate.coefficients.items():
         if k in theirs.coefficients and k != "CD":
             assert v == pytest.approx(theirs.coefficients[k], rel=1e-6, abs=1e-7), k
+
+
+@pytest.mark.parametrize(
+    ("option", "state"),
+    [
+        (("--alpha", "3deg"), {"alpha": math.radians(3.0)}),
+        (("--cl", "0.5", "--mach", "0.3"), {"CL": 0.5, "mach": 0.3}),
+    ],
+)
+def test_derivatives_of_a_geometry_alone_are_avls(avl, tmp_path, option, state):
+    """`stabcli derivatives FILE --alpha A | --cl CL [--mach M]` of an imported .avl with no .mass or .run (so no
+    mass or flight): AVL's ST output's derivatives (OptVL on the original plane.avl at that state) within 1e-6."""
+    import json
+
+    out = tmp_path / "plane.yaml"
+    assert run("import", "avl", str(RUNS / "plane.avl"), "-o", str(out)).exit_code == 0  # the geometry alone
+    r = run("derivatives", str(out), *option, "-f", "json")
+    assert r.exit_code == 0, r.stderr
+    ours = {row["key"]: row["lattice"] for row in json.loads(r.stdout)["derivatives"]}
+    theirs = avl.avl_file_analysis(RUNS / "plane.avl", **state).coefficients
+    for k in (*LONGITUDINAL, *LATERAL):
+        assert ours[k] == pytest.approx(theirs[k], rel=1e-6, abs=1e-8), k
