@@ -451,13 +451,17 @@ def write_mass(*, mass: float, cg, Ixx: float, Iyy: float, Izz: float, Ixz: floa
     )
 
 
-def write_run(*, name, speed, density, gravity, CL, cd0, mach, mass, cg, Ixx, Iyy, Izz, Ixz, elevator=None) -> str:
-    """An AVL .run file with one case: level flight at CL (alpha trims it), the elevator (if any) trimming Cm.
-    SI: speed [m/s], density [kg/m^3], gravity [m/s^2], mass [kg], cg [m] (geometry axes), inertias [kg m^2]."""
+def write_run(*, name, speed, density, gravity, CL, cd0, mach, mass, cg, Ixx, Iyy, Izz, Ixz, elevator=None,
+              fixed=None) -> str:  # fmt: skip
+    """An AVL .run file with one case: level flight at CL (alpha trims it), the elevator (if any) trimming Cm,
+    ``fixed`` {control: setting [rad]} held. SI: speed [m/s], density [kg/m^3], gravity [m/s^2], mass [kg], cg [m]
+    (geometry axes), inertias [kg m^2]."""
     lines = [" ---------------------------------------------", f" Run case  1:  {name}", "",
              " alpha        ->  CL          =  " + _n(CL), " beta         ->  beta        =   0.00000",
              " pb/2V        ->  pb/2V       =   0.00000", " qc/2V        ->  qc/2V       =   0.00000",
              " rb/2V        ->  rb/2V       =   0.00000"]  # fmt: skip
+    for control, value in (fixed or {}).items():
+        lines.append(f" {control:<12} ->  {control:<12}=  {_n(math.degrees(value))}")
     if elevator:
         lines.append(f" {elevator:<12} ->  Cm pitchmom  =   0.00000")
     lines += ["", f" CL        =  {_n(CL)}", f" CDo       =  {_n(cd0)}", " bank      =   0.00000     deg",
@@ -682,7 +686,9 @@ def export(ac, avl_path: str) -> tuple[str, str | None, str | None, list[str]]:
                 sec = sec._replace(camber=sec.camber._replace(file=os.path.relpath(full, folder)))
             secs.append(sec)
         rebased.append(s._replace(sections=tuple(secs)))
-    mach = ac.flight.mach if ac.flight is not None and ac.flight.mach is not None else 0.0
+    from ..model.aircraft_types import flight_mach
+
+    mach = flight_mach(ac.flight)[0]  # the Mach number the lattice flies
     avl_text = write_avl(ac.name, rebased, S=ref.S, c=ref.c, b=ref.b, ref=ref.point, mach=mach, cdp=cd0)
     mass_text = run_text = None
     if ac.mass is not None and ac.inertia is not None:
@@ -702,5 +708,5 @@ def export(ac, avl_path: str) -> tuple[str, str | None, str | None, list[str]]:
             pitch = next((n for n in names if role(n) == "elevator"), None)
             run_text = write_run(name=ac.name, speed=ac.flight.speed, density=rho, gravity=ac.gravity, CL=CL,
                                  cd0=cd0, mach=mach, mass=ac.mass, cg=ref.point, Ixx=Ixx, Iyy=i.Iyy, Izz=Izz,
-                                 Ixz=Ixz, elevator=pitch)  # fmt: skip
+                                 Ixz=Ixz, elevator=pitch, fixed=ac.flight.controls)  # fmt: skip
     return avl_text, mass_text, run_text, notes

@@ -166,3 +166,21 @@ def test_import_refuses_what_cannot_be_modelled_with_file_and_line(tmp_path):
                    "2412 0.2 0.8\n", encoding="utf-8")  # fmt: skip
     r = run("import", "avl", str(bad))
     assert r.exit_code == 2 and r.stdout == "" and f"{bad}:12:" in r.stderr and "NACA" in r.stderr
+
+
+def test_the_export_writes_the_mach_the_fixed_controls_and_avls_izx(tmp_path):
+    """`export avl` of a lattice file flown at Mach 0.1 (given beside the speed) with its aileron held at 2 deg:
+    the .avl header and the .run case say Mach 0.1 (the Mach the lattice flies, not 0), the .run holds the aileron
+    (``aileron -> aileron = 2``) and writes AVL's Izx = -Ixz (the tensor element; Ixz = integral x z dm)."""
+    import yaml
+
+    doc = yaml.safe_load(Path("tests/data/trainer-lattice.yaml").read_text(encoding="utf-8"))
+    doc["flight"].update(mach=0.1, controls_deg={"aileron": 2.0})
+    src = tmp_path / "t.yaml"
+    src.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+    r = run("export", "avl", str(src), "-o", str(tmp_path / "t.avl"))
+    assert r.exit_code == 0, r.stderr
+    assert parse_avl((tmp_path / "t.avl").read_text(encoding="utf-8"), "t.avl", str(tmp_path))["mach"] == 0.1
+    (case,) = parse_run((tmp_path / "t.run").read_text(encoding="utf-8"), "t.run")
+    assert case["values"]["Mach"] == 0.1 and case["values"]["Izx"] == -0.004
+    assert case["constraints"]["aileron"][:2] == ("aileron", pytest.approx(2.0))
