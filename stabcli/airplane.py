@@ -73,6 +73,13 @@ def cg_shift(ac: Aircraft, values: dict):
     return values["cg"] - ac.geometry.x_cg if ac.geometry is not None else values["cg"]
 
 
+def profile_drag_side_force(c: dict, cd0: float) -> dict:
+    """The lattice's coefficients with the side force of its profile drag in sideslip: CD0 acts along the
+    relative wind, so CY_beta gains -CD0 (as AVL's MODE has it; AVL's printed CY_beta, which the derivatives
+    table shows, leaves it out: with it the trainer's Dutch roll is AVL's to 0.02 % instead of 0.46 %)."""
+    return {**c, "CY_beta": c.get("CY_beta", 0.0) - cd0} if cd0 else c
+
+
 def cg_station(ac: Aircraft) -> float | None:
     """The file's c.g. station [m]: the geometry's, else the lattice's moment reference (AVL's Xref), else None."""
     if ac.geometry is not None:
@@ -164,6 +171,8 @@ def airframe(ac: Aircraft, derivatives: dict | None = None, increments: dict | N
                             CL=C_W * math.cos(f.gamma0), CD=reference_drag(ds, f.speed, q_S))  # fmt: skip
     for k, v in (increments or {}).items():
         c[k] = c.get(k, 0.0) + v
+    if ac.estimate is not None:
+        c = profile_drag_side_force(c, ac.estimate.cd0)
     exponent = None
     if "CT_u" in c:
         CT = c.get("CD", 0.0) + C_W * math.sin(f.gamma0)
@@ -284,7 +293,7 @@ def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) 
     V, rho, m, gamma = flight_values(ac, values)
     st = equilibrium.lattice_states(ac, V, rho, m, gamma, mach_at(ac, values), a)
     n = st.alpha.size
-    coeffs = {**st.coefficients, **derivs}
+    coeffs = profile_drag_side_force({**st.coefficients, **derivs}, ac.estimate.cd0)
     af = airframe(ac)
     flown = cond.at(af, cond.Condition(V, rho, m, ac.gravity, gamma), trimmed=(coeffs, st.alpha, None))
     d, inertia = flown.derivatives, flown.inertia

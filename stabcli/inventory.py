@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from .airplane import airframe
+from .airplane import airframe, profile_drag_side_force
 from .errors import AnalysisError
 from .model.aircraft_types import Aircraft
 from .sources import COEFFICIENT_KEYS, CONTROL_KEYS, Estimate, estimate, has_lattice
@@ -39,7 +39,9 @@ def derivative_rows(
                                "nothing analysed")  # fmt: skip
     elif ac.estimate is not None:  # the derivatives are the lattice's (the built-in one's: what the analysis uses)
         own = ac.estimate
-        used, source = {**own.coefficients, **own.controls}, dict(own.sources)
+        used, source = {**profile_drag_side_force(own.coefficients, own.cd0), **own.controls}, dict(own.sources)
+        if own.cd0:
+            source["CY_beta"] += f" + the profile drag's side force in sideslip (-CD0 = {-own.cd0:g})"
     elif ac.aero is not None:
         if ac.aero.form == "coefficients" or (ac.reference is not None and ac.inertia is not None):
             used = dict(airframe(ac).coefficients)

@@ -60,6 +60,7 @@ class Estimate(NamedTuple):
     apparent: tuple | None  # (acceleration derivatives, inertia increments) of the air's apparent mass, or None
     method: str  # 'vlm' (built in) | 'avl' (AVL 3.52 through OptVL)
     deflections: dict | None = None  # control name -> trimmed deflection [rad] (the file's own lattice)
+    cd0: float = 0.0  # the profile drag coefficient added to the lattice's (AVL's CDp)
 
 
 def has_lattice(ac: Aircraft) -> bool:
@@ -180,8 +181,9 @@ def _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched) -
         sources.update(dict.fromkeys(lag, "tail downwash lag (Etkin & Reid Sec. 5.5), not the lattice"))
     switches = "; ".join(f"{k.replace('_', ' ')}: {v}" for k, v in options.in_force().items())
     deflections = None if batched else {n: float(np.ravel(v)[0]) for n, v in parts[0].deflections.items()}
+    cd0 = float(np.ravel(parts[0].coefficients["CD0"])[0])
     return Estimate(coefficients, controls, sources, (*notes, f"{what}: {switches}"), joined(lambda a: a.alpha),
-                    x_np, apparent, method, deflections)  # fmt: skip
+                    x_np, apparent, method, deflections, cd0)  # fmt: skip
 
 
 def resolve(ac: Aircraft, method: str = "vlm") -> Aircraft:

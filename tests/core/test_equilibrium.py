@@ -334,8 +334,9 @@ def test_a_derivative_file_swept_is_the_file_written_at_its_trim(tmp_path, speed
 def test_a_lattice_speed_sweep_point_has_avls_modes(avl, speed):
     """AVL's own MODE eigenvalues (OptVL: its level-flight trim at that speed and its apparent mass) against the
     sweep point's linear model, set up with AVL's reference attitude (elevation 0: theta0 = -alpha; see
-    tests/reference/test_vlm_avl.py): every mode within 0.6 % (|ds|/|s|). Measured: 0.51 % at most, the Dutch
-    roll's damping, as at the file's own 11 m/s (0.46 %), so it is no effect of the sweep; the issue asks 0.5 %."""
+    tests/reference/test_vlm_avl.py): every mode within the issue's 0.5 % (|ds|/|s|). Measured: 0.30 % at most
+    (the spiral); the Dutch roll 0.09 %, which was 0.51 % before the profile drag's side force in sideslip entered
+    the model as it does AVL's (``airplane.profile_drag_side_force``)."""
     import sys
 
     sys.path.insert(0, str(ROOT / "tests" / "reference"))
@@ -358,7 +359,7 @@ def test_a_lattice_speed_sweep_point_has_avls_modes(avl, speed):
     _, eig = avl.avl_analysis(surfaces, ref, mach=mach, cd0=cd0, options=options, mass=spec)
     for mode, s in named(lon, lat).items():
         theirs = eig[np.argmin(np.abs(eig - s))]
-        assert abs(s - theirs) <= 0.006 * abs(theirs), (mode, s, theirs)
+        assert abs(s - theirs) <= 0.005 * abs(theirs), (mode, s, theirs)
 
 
 def test_speed_and_mach_together_fly_the_given_mach(tmp_path):
