@@ -152,6 +152,30 @@ def avl_file_analysis(path: Path, *, alpha: float | None = None, CL: float | Non
     return Analysis(a, defl, _stability_coefficients(tf, sd, 0.0), {}, None, (0.0, 0.0), Options(), 0)
 
 
+def avl_file_eigenvalues(path: Path, mass_path: Path, run_values: dict) -> np.ndarray:
+    """AVL's MODE eigenvalues [1/s] (OptVL) of an .avl file as it is with its .mass file, trimmed for level flight
+    (its C1: CL from the weight) at the run case's velocity, density and gravity (``run_values``, in the .mass
+    file's units, as AVL writes them), the pitch control for Cm = 0."""
+    optvl = load_optvl()
+    path, mass_path = Path(path).resolve(), Path(mass_path).resolve()
+    here = os.getcwd()
+    try:
+        os.chdir(path.parent)
+        with _quiet():
+            ovl = optvl.OVLSolver(geo_file=path.name, mass_file=str(mass_path))
+            # AVL's C1 keeps the CL when the density or g changes (and finds the speed for it): the speed last
+            for key, name in (("G", "grav.acc."), ("dens", "density"), ("velocity", "velocity")):
+                if name in run_values:
+                    ovl.set_trim_condition(key, run_values[name])
+            pitch = next((n for n in ovl.get_control_names() if role(n) == "elevator"), None)
+            if pitch:
+                ovl.set_constraint(pitch, "Cm", 0.0)
+            ovl.execute_eigen_mode_calc()
+            return np.array(ovl.get_eigenvalues())
+    finally:
+        os.chdir(here)
+
+
 _STAB = {  # stabcli key <- OptVL get_stab_derivs key (stability axes, AVL's "standard" signs = stabcli's)
     "CL_alpha": "dCL/dalpha", "CD_alpha": "dCD/dalpha", "Cm_alpha": "dCm/dalpha", "CY_alpha": "dCY/dalpha",
     "Cl_alpha": "dCl'/dalpha", "Cn_alpha": "dCn'/dalpha",
@@ -197,7 +221,7 @@ def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0
                 ovl.set_constraint(name, None, math.degrees(value))
             eig = None
             if mass is not None:
-                for key, value in (("velocity", mass["speed"]), ("dens", mass["density"]), ("G", mass["gravity"])):
+                for key, value in (("G", mass["gravity"]), ("dens", mass["density"]), ("velocity", mass["speed"])):
                     ovl.set_trim_condition(key, value)
                 if pitch:
                     ovl.set_constraint(pitch, "Cm", 0.0)

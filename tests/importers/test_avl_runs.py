@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import run
 
@@ -157,3 +158,35 @@ def test_derivatives_of_a_geometry_alone_are_avls(avl, tmp_path, option, state):
     theirs = avl.avl_file_analysis(RUNS / "plane.avl", **state).coefficients
     for k in (*LONGITUDINAL, *LATERAL):
         assert ours[k] == pytest.approx(theirs[k], rel=1e-6, abs=1e-8), k
+
+
+@pytest.mark.parametrize("name", ["plane", "supergee", "supra0"])
+def test_avl_examples_with_a_mass_file_have_avls_modes(avl, name, tmp_path):
+    """AVL's examples with a .mass and a .run file: the imported airplane's modes (stabcli's linear model, set up
+    with AVL's reference attitude, elevation 0: theta0 = -alpha) against AVL's MODE on the original files (OptVL),
+    |ds|/|s|: the short period, roll and Dutch roll within 0.5 % (the issue's; measured 0.26 % at most), the
+    phugoid and spiral within 3 % (measured 2.0 % and 0.63 %: AVL's MODE has the apparent mass's momentum terms,
+    which stabcli's model does not yet have)."""
+    import sys
+
+    from stabcli import airplane, sources
+    from stabcli.core import linear
+    from stabcli.importers.avl_geometry import parse_run
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "reference"))
+    from test_vlm_avl import named
+
+    assert imported(name, tmp_path).exit_code == 0
+    ac = sources.resolve(load_aircraft(str(tmp_path / f"{name}.yaml")))
+    V = ac.flight.speed
+    p = airplane.point(ac, {"speed": V})
+    a = p.trim["alpha_body"]
+    Ixx, Iyy, Izz, Ixz = p.inertia
+    lon = np.linalg.eigvals(linear.longitudinal_matrix(p.derivatives, p.m, Iyy, V, 0.0, -a, p.g))
+    lat = np.linalg.eigvals(linear.lateral_matrix(p.derivatives, p.m, Ixx, Izz, Ixz, V, 0.0, -a, p.g))
+    case = parse_run((RUNS / f"{name}.run").read_text(encoding="utf-8", errors="replace"), name)[0]["values"]
+    eig = avl.avl_file_eigenvalues(RUNS / f"{name}.avl", RUNS / f"{name}.mass", case)
+    for mode, s in named(lon, lat).items():
+        theirs = eig[np.argmin(np.abs(eig - s))]
+        tol = 0.03 if mode in ("phugoid", "spiral") else 0.005
+        assert abs(s - theirs) <= tol * abs(theirs), (mode, s, theirs)
