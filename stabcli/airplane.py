@@ -234,7 +234,7 @@ def point(ac: Aircraft, values: dict | None = None, apparent: bool = True) -> Po
             if flown.elevator is not None:
                 trim["elevator_change"] = flown.elevator
         sm = cond.static_margin(flown.derivatives, r.chord, flown.alpha_body) if ac.aero.longitudinal else None
-        d, inertia = _with_apparent_mass(ac, flown.derivatives, flown.inertia, rho) if apparent else (
+        d, inertia = _with_apparent_mass(ac, flown.derivatives, flown.inertia, rho, V) if apparent else (
             flown.derivatives, flown.inertia)  # fmt: skip
         return Point(d, m, inertia, V, rho, gamma, 0.0, ac.gravity, trim, sm)
     swapped = ac._replace(aero=ac.aero._replace(values={**ac.aero.values, **derivs}))
@@ -298,9 +298,7 @@ def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) 
     flown = cond.at(af, cond.Condition(V, rho, m, ac.gravity, gamma), trimmed=(coeffs, st.alpha, None))
     d, inertia = flown.derivatives, flown.inertia
     if apparent and st.apparent is not None:
-        acc, extra = st.apparent
-        d = {**d, **{k: d.get(k, 0.0) + v for k, v in acc.items()}}
-        inertia = tuple(i + extra[k] for i, k in zip(inertia, ("Ixx", "Iyy", "Izz", "Ixz"), strict=True))
+        d, inertia = added_apparent_mass(d, inertia, *st.apparent, V)
     trim = {"CL": coeffs["CL"], "CD": coeffs["CD"], "alpha_body": st.alpha}
     if st.pitch_control is not None:
         trim["elevator"] = st.pitch_control[1]
@@ -314,7 +312,7 @@ def _lattice_point(ac: Aircraft, values: dict, derivs: dict, a, apparent: bool) 
     return Point(d, m, inertia, V, rho, gamma, 0.0, ac.gravity, trim, sm)
 
 
-def _with_apparent_mass(ac: Aircraft, d: dict, inertia: tuple, rho) -> tuple[dict, tuple]:
+def _with_apparent_mass(ac: Aircraft, d: dict, inertia: tuple, rho, V) -> tuple[dict, tuple]:
     """The derivatives and inertias with the air's apparent mass and inertia, where the airplane's derivatives
     come from a lattice model with it switched on (AVL's MODE adds them: ``vlm.apparent_mass_terms``, at the
     file's density and angle of attack, scaled with the density)."""
@@ -323,8 +321,22 @@ def _with_apparent_mass(ac: Aircraft, d: dict, inertia: tuple, rho) -> tuple[dic
         return d, inertia
     acc, extra = est.apparent
     k = rho / ac.flight.density
-    d = {**d, **{key: d.get(key, 0.0) + k * v for key, v in acc.items()}}
-    inertia = tuple(i + k * extra[key] for i, key in zip(inertia, ("Ixx", "Iyy", "Izz", "Ixz"), strict=True))
+    return added_apparent_mass(d, inertia, {key: k * v for key, v in acc.items()},
+                               {key: k * v for key, v in extra.items()}, V)  # fmt: skip
+
+
+def added_apparent_mass(d: dict, inertia: tuple, acc: dict, extra: dict, V) -> tuple[dict, tuple]:
+    """Derivatives and inertias (Ixx, Iyy, Izz, Ixz) with the air's apparent mass ``acc`` (X_udot, X_wdot,
+    Z_udot, Z_wdot, Y_vdot [kg]: minus the mass tensor in stability axes) and inertia ``extra``, as AVL's MODE
+    has them (``amode.f`` SYSMAT): the mass tensor M = m + rho A multiplies the accelerations, and the momentum
+    P = M V0 turns with the airplane, omega x P in the force equations, so the air's share of it, rho A V0 =
+    -V (X_udot, 0, Z_udot), adds to the rate derivatives what the rigid body's m V0 adds (Etkin & Reid's m U0 q):
+    Z_q - V X_udot, X_q + V Z_udot, Y_r + V X_udot, Y_p - V Z_udot. V [m/s]."""
+    d = {**d, **{key: d.get(key, 0.0) + v for key, v in acc.items()}}
+    Xa, Za = acc.get("X_udot", 0.0), acc.get("Z_udot", 0.0)
+    for key, v in (("Z_q", -V * Xa), ("X_q", V * Za), ("Y_r", V * Xa), ("Y_p", -V * Za)):
+        d[key] = d.get(key, 0.0) + v
+    inertia = tuple(i + extra[key] for i, key in zip(inertia, ("Ixx", "Iyy", "Izz", "Ixz"), strict=True))
     return d, inertia
 
 

@@ -155,7 +155,7 @@ def avl_file_analysis(path: Path, *, alpha: float | None = None, CL: float | Non
 def avl_file_eigenvalues(path: Path, mass_path: Path, run_values: dict) -> np.ndarray:
     """AVL's MODE eigenvalues [1/s] (OptVL) of an .avl file as it is with its .mass file, trimmed for level flight
     (its C1: CL from the weight) at the run case's velocity, density and gravity (``run_values``, in the .mass
-    file's units, as AVL writes them), the pitch control for Cm = 0."""
+    file's units, as AVL writes them; its CDo and Mach too), the pitch control for Cm = 0."""
     optvl = load_optvl()
     path, mass_path = Path(path).resolve(), Path(mass_path).resolve()
     here = os.getcwd()
@@ -163,6 +163,9 @@ def avl_file_eigenvalues(path: Path, mass_path: Path, run_values: dict) -> np.nd
         os.chdir(path.parent)
         with _quiet():
             ovl = optvl.OVLSolver(geo_file=path.name, mass_file=str(mass_path))
+            for name, key in (("CDo", "CD0"), ("Mach", "Mach")):  # the run case's, as AVL takes them from it
+                if name in run_values:
+                    ovl.set_parameter(key, float(run_values[name]))
             # AVL's C1 keeps the CL when the density or g changes (and finds the speed for it): the speed last
             for key, name in (("G", "grav.acc."), ("dens", "density"), ("velocity", "velocity")):
                 if name in run_values:

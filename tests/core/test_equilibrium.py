@@ -334,9 +334,10 @@ def test_a_derivative_file_swept_is_the_file_written_at_its_trim(tmp_path, speed
 def test_a_lattice_speed_sweep_point_has_avls_modes(avl, speed):
     """AVL's own MODE eigenvalues (OptVL: its level-flight trim at that speed and its apparent mass) against the
     sweep point's linear model, set up with AVL's reference attitude (elevation 0: theta0 = -alpha; see
-    tests/reference/test_vlm_avl.py): every mode within the issue's 0.5 % (|ds|/|s|). Measured: 0.30 % at most
-    (the spiral); the Dutch roll 0.09 %, which was 0.51 % before the profile drag's side force in sideslip entered
-    the model as it does AVL's (``airplane.profile_drag_side_force``)."""
+    tests/reference/test_vlm_avl.py): every mode within the issue's 0.5 % (|ds|/|s|). Measured: 0.29 % at most
+    (the spiral), the longitudinal modes to 1e-5; the Dutch roll 0.02 %, which was 0.51 % before the profile
+    drag's side force in sideslip and the air's momentum entered the model as they do AVL's
+    (``airplane.profile_drag_side_force``, ``airplane.added_apparent_mass``)."""
     import sys
 
     sys.path.insert(0, str(ROOT / "tests" / "reference"))

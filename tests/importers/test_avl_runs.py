@@ -164,9 +164,9 @@ def test_derivatives_of_a_geometry_alone_are_avls(avl, tmp_path, option, state):
 def test_avl_examples_with_a_mass_file_have_avls_modes(avl, name, tmp_path):
     """AVL's examples with a .mass and a .run file: the imported airplane's modes (stabcli's linear model, set up
     with AVL's reference attitude, elevation 0: theta0 = -alpha) against AVL's MODE on the original files (OptVL),
-    |ds|/|s|: the short period, roll and Dutch roll within 0.5 % (the issue's; measured 0.26 % at most), the
-    phugoid and spiral within 3 % (measured 2.0 % and 0.63 %: AVL's MODE has the apparent mass's momentum terms,
-    which stabcli's model does not yet have)."""
+    |ds|/|s|, apparent mass on: every mode but the spiral within the issue's 0.5 % (measured 0.05 % at most, the
+    longitudinal ones to 1e-5), the spiral, a small root that every derivative's last digits move, within 1 %
+    (measured 0.61 %, 0.51 %, 0.04 %)."""
     import sys
 
     from stabcli import airplane, sources
@@ -188,5 +188,5 @@ def test_avl_examples_with_a_mass_file_have_avls_modes(avl, name, tmp_path):
     eig = avl.avl_file_eigenvalues(RUNS / f"{name}.avl", RUNS / f"{name}.mass", case)
     for mode, s in named(lon, lat).items():
         theirs = eig[np.argmin(np.abs(eig - s))]
-        tol = 0.03 if mode in ("phugoid", "spiral") else 0.005
+        tol = 0.01 if mode == "spiral" else 0.005
         assert abs(s - theirs) <= tol * abs(theirs), (mode, s, theirs)
