@@ -112,8 +112,6 @@ MOTION_ORDER = {"longitudinal": 0, "lateral": 1}
 
 def _lattice_notes(est) -> tuple[str, ...]:
     """What the output says of derivatives that came from the lattice (sources.Estimate)."""
-    import math
-
     what = "AVL 3.52 (OptVL)" if est.method == "avl" else "the vortex lattice"
     pitch = [f"{n} {math.degrees(d):.4g} deg" for n, d in (est.deflections or {}).items() if d]
     trim = ", ".join([f"alpha {math.degrees(est.alpha):.4g} deg", *pitch, f"CL {est.coefficients['CL']:.4g}"])
@@ -122,10 +120,10 @@ def _lattice_notes(est) -> tuple[str, ...]:
 
 def _lattice_trim(est) -> dict:
     """The lattice's trimmed state at the file's condition (for the modes JSON)."""
-    from .core.vlm import role
+    from .core.vlm import pitch_control
 
     c, d = est.coefficients, dict(est.deflections or {})
-    pitch = next((v for n, v in d.items() if role(n) == "elevator"), None)
+    pitch = d.get(pitch_control(d))
     return {"CL": c["CL"], "CD": c["CD"], "alpha_body": est.alpha, "elevator": pitch, "deflections": d}
 
 

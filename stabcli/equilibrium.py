@@ -89,10 +89,9 @@ def lattice_states(ac, V, rho, m, gamma, mach, cg_aft=0.0) -> LatticeStates:
         c, alpha, control, x_np, residual = _trimmed(ac, model, CL, mach, cg_aft)
         _check(ac, alpha, residual, CL)
     else:
-        c, alpha, control, x_np, residual = _trimmed(
-            ac, model, *(g.ravel() for g in np.meshgrid(*grid, indexing="ij"))
-        )
-        _check(ac, alpha, residual, np.meshgrid(*grid, indexing="ij")[0].ravel())
+        nodes = [g.ravel() for g in np.meshgrid(*grid, indexing="ij")]
+        c, alpha, control, x_np, residual = _trimmed(ac, model, *nodes)
+        _check(ac, alpha, residual, nodes[0])
         L = [_basis(nodes, x) for nodes, x in zip(grid, (CL, mach, cg_aft), strict=True)]
         shape = tuple(g.size for g in grid)
         c = {k: _interpolate(v.reshape(shape), L) for k, v in c.items()}
@@ -114,7 +113,7 @@ GRID_NODES = (12, None, 8)  # Chebyshev nodes in CL, Mach (``solver.mach_nodes``
 
 def _grid(CL, mach, cg_aft) -> tuple:
     """Chebyshev nodes on the range of each of CL, Mach and c.g. (one node where it does not vary)."""
-    from .core.vlm.solver import mach_nodes
+    from .core.vlm.solver import chebyshev, mach_nodes
 
     out = []
     for x, n in zip((CL, mach, cg_aft), GRID_NODES, strict=True):
@@ -124,8 +123,7 @@ def _grid(CL, mach, cg_aft) -> tuple:
         elif n is None:
             out.append(mach_nodes(low, high, most=16))
         else:
-            k = np.arange(n)
-            out.append(0.5 * (low + high) + 0.5 * (high - low) * np.cos(np.pi * (2 * k + 1) / (2 * n)))
+            out.append(chebyshev(low, high, n))
     return tuple(out)
 
 
@@ -198,10 +196,10 @@ def _start(ac, CL):
     est = ac.estimate
     if est is None or not est.deflections:
         return None
-    from .core.vlm import role
+    from .core.vlm import pitch_control
 
     c, e = est.coefficients, est.controls
-    pitch = next((d for n, d in est.deflections.items() if role(n) == "elevator"), 0.0)
+    pitch = est.deflections.get(pitch_control(est.deflections), 0.0)
     det = c["CL_alpha"] * e.get("Cm_de", 0.0) - e.get("CL_de", 0.0) * c["Cm_alpha"]
     if not det:
         return None
@@ -212,9 +210,8 @@ def _start(ac, CL):
 def _assembled(ac, model: _Model, parts, cg_aft) -> tuple:
     """The trimmed analyses as stabcli's coefficient keys (``sources._assemble``'s for the file's condition),
     with the parametric geometry's fuselage term and tail lag at each c.g."""
-    from .core import static
-    from .core.vlm import parametric, role
-    from .sources import COEFFICIENT_KEYS, CONTROL_KEYS
+    from .core.vlm import pitch_control
+    from .sources import COEFFICIENT_KEYS, CONTROL_KEYS, body_terms
 
     def joined(get):
         return np.concatenate([np.atleast_1d(get(a)) for a in parts])
@@ -224,13 +221,8 @@ def _assembled(ac, model: _Model, parts, cg_aft) -> tuple:
     x_np = joined(lambda a: a.neutral_point)
     alpha = joined(lambda a: a.alpha)
     if ac.lattice is None:  # the parametric geometry: Gilruth's fuselage and the tail's downwash lag
-        cfg = ac.geometry
-        fus = static.fuselage_term(cfg)[0]
-        c["Cm_alpha"] = c["Cm_alpha"] + fus
-        x_np = x_np - cfg.c * fus / c["CL_alpha"]
-        c.update(parametric.alphadot_derivatives(cfg, cfg.x_cg + cg_aft))
-    names = list(model.lattice.controls)
-    pitch = next((n for n in names if role(n) == "elevator"), None)
+        c, x_np = body_terms(c, x_np, ac.geometry, ac.geometry.x_cg + cg_aft)
+    pitch = pitch_control(model.lattice.controls)
     control = (pitch, joined(lambda a: a.deflections[pitch])) if pitch is not None else None
     residual = np.concatenate([np.reshape(a.trim_residual, (-1, 2)) for a in parts])
     return c, alpha, control, x_np, residual

@@ -149,10 +149,27 @@ def _avl(surfaces, ref, mach, CL, cd0, options, fixed=None, alpha=None):
         raise UsageError(f"--method avl: {exc}") from None
 
 
-def _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched) -> Estimate:
+def body_terms(coefficients: dict, x_np, configurations, x_cg=None) -> tuple[dict, object]:
+    """The parametric geometry's terms beyond its lattice, which has no body: Gilruth's fuselage term in Cm_alpha
+    (K_f, core.static), which moves the neutral point x_np [m] by -c Cm_alpha,fus / CL_alpha, and the tail's
+    downwash-lag alpha-dot derivatives (Etkin & Reid Sec. 5.5; ``vlm.parametric``) about the c.g. ``x_cg`` [m]
+    (default each configuration's). ``configurations``: one core.static.Configuration, or a list of them (a batch
+    of geometries, then arrays)."""
     from .core import static
     from .core.vlm import parametric
 
+    cfgs = configurations if isinstance(configurations, list) else [configurations]
+    fus = np.array([static.fuselage_term(c)[0] for c in cfgs])
+    lag = [parametric.alphadot_derivatives(c, x_cg) for c in cfgs]
+    if isinstance(configurations, list):
+        lag = {k: np.array([x[k] for x in lag]) for k in lag[0]}
+    else:
+        fus, lag = float(fus[0]), lag[0]
+    c = {**coefficients, "Cm_alpha": coefficients["Cm_alpha"] + fus, **lag}
+    return c, x_np - cfgs[0].c * fus / coefficients["CL_alpha"]
+
+
+def _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched) -> Estimate:
     def joined(get):
         return (
             np.concatenate([np.atleast_1d(get(a)) for a in parts])
@@ -169,15 +186,9 @@ def _assemble(ac, parts, cfgs, notes, ref, options, method, apparent, batched) -
     x_np = joined(lambda a: a.neutral_point)
     if ac.lattice is None:  # the parametric geometry: Gilruth's fuselage and the tail's downwash lag
         geoms = [c[0] if c is not None else ac.geometry for c in cfgs]
-        fus = np.array([static.fuselage_term(c)[0] for c in geoms])
-        lag = [parametric.alphadot_derivatives(c) for c in geoms]
-        fus, lag = (
-            (fus, {k: np.array([x[k] for x in lag]) for k in lag[0]}) if batched else (float(fus[0]), lag[0])
-        )
-        coefficients["Cm_alpha"] = coefficients["Cm_alpha"] + fus
-        x_np = x_np - ref.c * fus / coefficients["CL_alpha"]
+        coefficients, x_np = body_terms(coefficients, x_np, geoms if batched else geoms[0])
         sources["Cm_alpha"] = f"{what} + Gilruth fuselage (K_f, NACA TR-711)"
-        coefficients.update(lag)
+        lag = ("CL_alphadot", "Cm_alphadot")
         sources.update(dict.fromkeys(lag, "tail downwash lag (Etkin & Reid Sec. 5.5), not the lattice"))
     switches = "; ".join(f"{k.replace('_', ' ')}: {v}" for k, v in options.in_force().items())
     deflections = None if batched else {n: float(np.ravel(v)[0]) for n, v in parts[0].deflections.items()}

@@ -612,7 +612,7 @@ def _run_mass(run: dict, cond: dict, notes: list) -> dict | None:
 def _fixed_controls(run: dict, surfaces, notes: list) -> dict:
     """{control: setting [deg]} of the run case's controls held at a nonzero value (``flap -> flap = 10``); what
     it constrains otherwise is the trim's (``elevator -> Cm pitchmom = 0``) or said in ``notes``."""
-    from ..core.vlm import role
+    from ..core.vlm import pitch_control
     from ..core.vlm.geometry import control_names
 
     names = control_names(surfaces)
@@ -621,7 +621,7 @@ def _fixed_controls(run: dict, surfaces, notes: list) -> dict:
         if var in names and target == var:
             if value:
                 fixed[var] = value
-        elif var in names and role(var) == "elevator" and target.startswith("Cm") and value == 0:
+        elif var == pitch_control(names) and target.startswith("Cm") and value == 0:
             continue  # the pitch trim, as stabcli's
         elif var in names and target[:2] in ("Cl", "Cn") and value == 0:
             continue  # roll and yaw moments trimmed to 0: the symmetric flight stabcli flies
@@ -659,7 +659,7 @@ def export(ac, avl_path: str) -> tuple[str, str | None, str | None, list[str]]:
     import os
 
     from ..core.linear import rotate_inertia
-    from ..core.vlm import parametric, role
+    from ..core.vlm import parametric, pitch_control
 
     notes: list[str] = []
     if ac.lattice is not None:
@@ -705,7 +705,7 @@ def export(ac, avl_path: str) -> tuple[str, str | None, str | None, list[str]]:
             q = ac.flight.dynamic_pressure
             CL = ac.mass * ac.gravity * math.cos(ac.flight.gamma0) / (q * ref.S)
             names = [c.name for s in rebased for sec in s.sections for c in sec.controls]
-            pitch = next((n for n in names if role(n) == "elevator"), None)
+            pitch = pitch_control(names)
             run_text = write_run(name=ac.name, speed=ac.flight.speed, density=rho, gravity=ac.gravity, CL=CL,
                                  cd0=cd0, mach=mach, mass=ac.mass, cg=ref.point, Ixx=Ixx, Iyy=i.Iyy, Izz=Izz,
                                  Ixz=Ixz, elevator=pitch, fixed=ac.flight.controls)  # fmt: skip

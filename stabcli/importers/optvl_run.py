@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.vlm import Analysis, Options, Reference, role
+from ..core.vlm import Analysis, Options, Reference, pitch_control
 from . import avl_geometry
 
 DEG = 180.0 / math.pi
@@ -119,36 +119,44 @@ def _stability_coefficients(tf: dict, sd: dict, cd0: float) -> dict:
     return coeffs
 
 
+@contextlib.contextmanager
+def _file_solver(path: Path, mass_path: Path | None = None):
+    """OptVL's solver on an .avl file as it is (and its .mass file), run from the file's folder, where AVL opens
+    AFILE and BFILE paths, with AVL's output silenced."""
+    optvl = load_optvl()
+    path = Path(path).resolve()
+    mass = str(Path(mass_path).resolve()) if mass_path is not None else None
+    here = os.getcwd()
+    try:
+        os.chdir(path.parent)
+        with _quiet():
+            yield optvl.OVLSolver(geo_file=path.name, mass_file=mass)
+    finally:
+        os.chdir(here)
+
+
 def avl_file_analysis(path: Path, *, alpha: float | None = None, CL: float | None = None, mach=None,
                       deflections: dict | None = None) -> Analysis:  # fmt: skip
     """AVL (OptVL) on an .avl file as it is (its own header: references, CDp; AFILE paths from its folder): at
     body angle of attack ``alpha`` [rad], or trimmed for ``CL`` with the pitch control for Cm = 0, at ``mach``
     (default the header's), with ``deflections`` {control: [rad]} held; no rotation. stabcli's keys of the total
     forces and stability derivatives, the trimmed alpha and deflections (as ``avl_analysis``)."""
-    optvl = load_optvl()
-    path = Path(path).resolve()
-    here = os.getcwd()
-    try:
-        os.chdir(path.parent)  # AVL opens AFILE and BFILE paths from the current folder
-        with _quiet():
-            ovl = optvl.OVLSolver(geo_file=path.name)
-            if mach is not None:
-                ovl.set_parameter("Mach", float(mach))
-            for name, value in (deflections or {}).items():
-                ovl.set_constraint(name, None, math.degrees(value))
-            if CL is not None:
-                ovl.set_constraint("alpha", "CL", float(CL))
-                pitch = next((n for n in ovl.get_control_names() if role(n) == "elevator"), None)
-                if pitch:
-                    ovl.set_constraint(pitch, "Cm", 0.0)
-            else:
-                ovl.set_variable("alpha", math.degrees(alpha or 0.0))
-            ovl.execute_run()
-            sd, tf = ovl.get_stab_derivs(), ovl.get_total_forces()
-            a = math.radians(float(ovl.get_variable("alpha")))
-            defl = {k: math.radians(float(v)) for k, v in ovl.get_control_deflections().items()}
-    finally:
-        os.chdir(here)
+    with _file_solver(path) as ovl:
+        if mach is not None:
+            ovl.set_parameter("Mach", float(mach))
+        for name, value in (deflections or {}).items():
+            ovl.set_constraint(name, None, math.degrees(value))
+        if CL is not None:
+            ovl.set_constraint("alpha", "CL", float(CL))
+            pitch = pitch_control(ovl.get_control_names())
+            if pitch:
+                ovl.set_constraint(pitch, "Cm", 0.0)
+        else:
+            ovl.set_variable("alpha", math.degrees(alpha or 0.0))
+        ovl.execute_run()
+        sd, tf = ovl.get_stab_derivs(), ovl.get_total_forces()
+        a = math.radians(float(ovl.get_variable("alpha")))
+        defl = {k: math.radians(float(v)) for k, v in ovl.get_control_deflections().items()}
     return Analysis(a, defl, _stability_coefficients(tf, sd, 0.0), {}, None, (0.0, 0.0), Options(), 0)
 
 
@@ -156,27 +164,19 @@ def avl_file_eigenvalues(path: Path, mass_path: Path, run_values: dict) -> np.nd
     """AVL's MODE eigenvalues [1/s] (OptVL) of an .avl file as it is with its .mass file, trimmed for level flight
     (its C1: CL from the weight) at the run case's velocity, density and gravity (``run_values``, in the .mass
     file's units, as AVL writes them; its CDo and Mach too), the pitch control for Cm = 0."""
-    optvl = load_optvl()
-    path, mass_path = Path(path).resolve(), Path(mass_path).resolve()
-    here = os.getcwd()
-    try:
-        os.chdir(path.parent)
-        with _quiet():
-            ovl = optvl.OVLSolver(geo_file=path.name, mass_file=str(mass_path))
-            for name, key in (("CDo", "CD0"), ("Mach", "Mach")):  # the run case's, as AVL takes them from it
-                if name in run_values:
-                    ovl.set_parameter(key, float(run_values[name]))
-            # AVL's C1 keeps the CL when the density or g changes (and finds the speed for it): the speed last
-            for key, name in (("G", "grav.acc."), ("dens", "density"), ("velocity", "velocity")):
-                if name in run_values:
-                    ovl.set_trim_condition(key, run_values[name])
-            pitch = next((n for n in ovl.get_control_names() if role(n) == "elevator"), None)
-            if pitch:
-                ovl.set_constraint(pitch, "Cm", 0.0)
-            ovl.execute_eigen_mode_calc()
-            return np.array(ovl.get_eigenvalues())
-    finally:
-        os.chdir(here)
+    with _file_solver(path, mass_path) as ovl:
+        for name, key in (("CDo", "CD0"), ("Mach", "Mach")):  # the run case's, as AVL takes them from it
+            if name in run_values:
+                ovl.set_parameter(key, float(run_values[name]))
+        # AVL's C1 keeps the CL when the density or g changes (and finds the speed for it): the speed last
+        for key, name in (("G", "grav.acc."), ("dens", "density"), ("velocity", "velocity")):
+            if name in run_values:
+                ovl.set_trim_condition(key, run_values[name])
+        pitch = pitch_control(ovl.get_control_names())
+        if pitch:
+            ovl.set_constraint(pitch, "Cm", 0.0)
+        ovl.execute_eigen_mode_calc()
+        return np.array(ovl.get_eigenvalues())
 
 
 _STAB = {  # stabcli key <- OptVL get_stab_derivs key (stability axes, AVL's "standard" signs = stabcli's)
@@ -219,7 +219,7 @@ def avl_analysis(surfaces, ref: Reference, *, mach=0.0, CL=None, alpha=None, cd0
             if options.trailing_leg_forces:
                 ovl.set_avl_fort_arr("PLOT_L", "LTRFORCE", True)  # AVL.INC keeps it with the plot flags
             names = ovl.get_control_names()
-            pitch = next((n for n in names if role(n) == "elevator"), None)
+            pitch = pitch_control(names)
             for name, value in (deflections or {}).items():  # controls held at a setting (AVL: D1 D1 value)
                 ovl.set_constraint(name, None, math.degrees(value))
             eig = None

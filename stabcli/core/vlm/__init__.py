@@ -8,10 +8,11 @@ keys. ``parametric``: a lattice from the parametric ``geometry`` section (wing, 
 
 from .geometry import Camber, Control, Lattice, Section, Surface, airfoil_camber, build_lattice, naca_camber
 from .solver import Options, apparent_mass, solve
-from .stability import Analysis, Reference, analyse, apparent_mass_terms, role, scalar, stack
+from .stability import Analysis, Reference, analyse, apparent_mass_terms, pitch_control, role, scalar, stack
 
 __all__ = [
     "Analysis", "Camber", "Control", "Lattice", "Options", "Reference", "Section", "Surface", "airfoil_camber",
-    "analyse", "apparent_mass", "apparent_mass_terms", "build_lattice", "naca_camber", "role", "scalar", "solve",
+    "analyse", "apparent_mass", "apparent_mass_terms", "build_lattice", "naca_camber", "pitch_control", "role",
+    "scalar", "solve",
     "stack",
 ]  # fmt: skip

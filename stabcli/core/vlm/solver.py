@@ -192,15 +192,14 @@ def moved(sol: Solution, point) -> Solution:
     C[..., 0, 1], C[..., 0, 2], C[..., 1, 2] = -d[..., 2], d[..., 1], -d[..., 0]
     C[..., 1, 0], C[..., 2, 0], C[..., 2, 1] = d[..., 2], -d[..., 1], d[..., 0]
 
-    def turn(G, axis, core):  # the 6 state components on ``axis`` of G, which has ``core`` non-batch axes
-        G = np.moveaxis(G, axis, -1)
+    def turn(G, core):  # the 6 state components (the last axis) of G, which has ``core`` non-batch axes
         free = G[..., :3]
         rot = G[..., 3:] - np.einsum("...j,...jk->...k", free, C.reshape(*C.shape[:-2], *[1] * (core - 1), 3, 3))
-        return np.moveaxis(np.concatenate([np.broadcast_to(free, rot.shape), rot], -1), -1, axis)
+        return np.concatenate([np.broadcast_to(free, rot.shape), rot], -1)
 
     return sol._replace(ref=np.broadcast_to(point, np.broadcast_shapes(point.shape, sol.ref.shape)),
-                        G_u=turn(sol.G_u, -1, 2), G_du=turn(sol.G_du, -1, 3),
-                        WG_u=turn(sol.WG_u, -1, 3), WG_du=turn(sol.WG_du, -1, 4))  # fmt: skip
+                        G_u=turn(sol.G_u, 2), G_du=turn(sol.G_du, 3), WG_u=turn(sol.WG_u, 3),
+                        WG_du=turn(sol.WG_du, 4))  # fmt: skip
 
 
 MACH_TOLERANCE = 1e-12  # relative error aimed at when a solution is interpolated between Mach numbers
@@ -215,7 +214,11 @@ def mach_nodes(low: float, high: float, most: int = 24) -> np.ndarray:
         return np.array([low])
     t = (2 - low - high) / (high - low)
     rho = t + math.sqrt(t * t - 1)
-    n = min(most, max(2, math.ceil(-math.log(MACH_TOLERANCE) / math.log(rho)) + 1))
+    return chebyshev(low, high, min(most, max(2, math.ceil(-math.log(MACH_TOLERANCE) / math.log(rho)) + 1)))
+
+
+def chebyshev(low: float, high: float, n: int) -> np.ndarray:
+    """The n Chebyshev points (of the first kind) on [low, high]."""
     k = np.arange(n)
     return 0.5 * (low + high) + 0.5 * (high - low) * np.cos(np.pi * (2 * k + 1) / (2 * n))
 

@@ -51,6 +51,11 @@ def role(name: str) -> str | None:
     return next(iter(roles(name)), None)
 
 
+def pitch_control(names) -> str | None:
+    """The control that trims in pitch: the first of ``names`` whose role is the elevator's, or None."""
+    return next((n for n in names if role(n) == "elevator"), None)
+
+
 def role_derivatives(controls: dict) -> dict:
     """stabcli's control-derivative keys (CL_de, Cl_da, Cn_dr, ...) of {control: {CL, CD, CY, Cl, Cm, Cn}}: each
     role's from the first control that has it (a mixed control gives both of its roles' sets)."""
